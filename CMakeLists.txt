@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(ruda VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+# sanitizer builds (tools/test.sh): RUDA_SANITIZE=address,undefined or thread
+set(RUDA_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...)")
+if(RUDA_SANITIZE)
+  add_compile_options(-fsanitize=${RUDA_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${RUDA_SANITIZE})
+  if(RUDA_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_path(CONCURRENTQUEUE_INCLUDE_DIR concurrentqueue/blockingconcurrentqueue.h REQUIRED)
+
+# the source tree, so the binary finds models/ when run from anywhere in a build
+add_compile_definitions(RUDA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUDA_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

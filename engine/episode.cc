@@ -1,0 +1,184 @@
+#include "engine/episode.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "engine/controller.h"
+#include "engine/mujoco_model.h"
+#include "engine/orientation.h"
+
+namespace ruda {
+namespace {
+
+constexpr double kOrientationThreshold = 0.005 * std::numbers::pi;
+
+// the number of steps of length dt in period, or 0 when dt does not divide it
+int steps_in(double period, double dt) {
+  double n = period / dt;
+  double rounded = std::round(n);
+  if (rounded < 1 || std::abs(n - rounded) > 1e-6 * rounded) return 0;
+  return static_cast<int>(rounded);
+}
+
+// maps a network output in (-1, 1) onto [lo, hi]
+double to_range(double y, double lo, double hi) { return lo + 0.5 * (y + 1.0) * (hi - lo); }
+
+void apply_controller(const EpisodePlan& plan, std::span<const double> genome, mjData* d) {
+  const HexapodLayout& h = plan.layout;
+  ControllerInputs in;
+  read_controller_inputs(h, d, in.data());
+  ControllerOutputs y = controller_forward(genome, in);
+  for (int l = 0; l < kLegs; ++l) {
+    double alpha = to_range(y[2 * l], h.hip_range_lo[l], h.hip_range_hi[l]);
+    double beta = to_range(y[2 * l + 1], h.knee_range_lo[l], h.knee_range_hi[l]);
+    d->ctrl[h.hip_actuator[l]] = alpha;
+    d->ctrl[h.knee_actuator[l]] = beta;
+    d->ctrl[h.ankle_actuator[l]] = -beta;
+  }
+}
+
+// the numerical trouble MuJoCo counted in d during the last step, as a status
+Status warning_status(const mjData* d, std::string* reason) {
+  if (d->warning[mjWARN_BADQACC].number || d->warning[mjWARN_BADQVEL].number ||
+      d->warning[mjWARN_BADQPOS].number) {
+    *reason = "simulation went unstable (MuJoCo reset the state on a bad qpos, qvel or qacc)";
+    return Status::kNumericalFailure;
+  }
+  if (d->warning[mjWARN_CONTACTFULL].number || d->warning[mjWARN_CNSTRFULL].number) {
+    *reason = "contacts or constraints exceeded the model's capacity (<size nconmax njmax>)";
+    return Status::kCapacityExceeded;
+  }
+  return Status::kValid;
+}
+
+Pose torso_pose(const HexapodLayout& h, const mjData* d) {
+  const double* q = d->qpos + h.root_qpos;
+  auto rpy = quat_to_roll_pitch_yaw(q + 3);
+  return {q[0], q[1], q[2], rpy[0], rpy[1], rpy[2]};
+}
+
+}  // namespace
+
+EpisodePlan make_episode_plan(const mjModel* m) {
+  EpisodePlan plan;
+  plan.timestep = m->opt.timestep;
+  plan.total_steps = steps_in(kEpisodeSeconds, plan.timestep);
+  plan.control_every = steps_in(1.0 / kControlHz, plan.timestep);
+  plan.record_every = steps_in(1.0 / kRecordHz, plan.timestep);
+  if (!plan.total_steps || !plan.control_every || !plan.record_every ||
+      plan.total_steps != kSamples * plan.record_every) {
+    throw MujocoError("timestep " + std::to_string(plan.timestep) +
+                      " s does not divide the 0.02 s control period and the 0.1 s record period");
+  }
+  plan.layout = find_hexapod_layout(m);
+  plan.leg_of_geom.assign(m->ngeom, -1);
+  for (int l = 0; l < kLegs; ++l) plan.leg_of_geom[plan.layout.foot_geom[l]] = l;
+  return plan;
+}
+
+void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* in) {
+  for (int l = 0; l < kLegs; ++l) {
+    double hip_half = 0.5 * (h.hip_range_hi[l] - h.hip_range_lo[l]);
+    double knee_half = 0.5 * (h.knee_range_hi[l] - h.knee_range_lo[l]);
+    in[2 * l] = d->qpos[h.hip_qpos[l]] / hip_half;
+    in[2 * l + 1] = d->qpos[h.knee_qpos[l]] / knee_half;
+    in[12 + 2 * l] = std::clamp(d->qvel[h.hip_qvel[l]] / kVelocityScale, -1.0, 1.0);
+    in[12 + 2 * l + 1] = std::clamp(d->qvel[h.knee_qvel[l]] / kVelocityScale, -1.0, 1.0);
+  }
+}
+
+EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
+                             std::span<const double> genome, std::int64_t index) {
+  EvaluationResult r;
+  r.index = index;
+  if (!genome_is_valid(genome, &r.reason)) {
+    r.status = Status::kBadGenome;
+    return r;
+  }
+  const HexapodLayout& h = plan.layout;
+  try {
+    // a full reset (warm-start included) makes the episode independent of d's past
+    mj_resetData(m, d);
+    mj_forward(m, d);
+    const Pose start = torso_pose(h, d);
+    double start_quat[4];
+    mju_copy4(start_quat, d->qpos + h.root_qpos + 3);
+
+    std::array<long, kLegs> foot_steps{};
+    std::array<long, 6> orientation_steps{};
+    long contact_sum = 0;
+    int step = 0;
+    for (; step < plan.total_steps; ++step) {
+      if (step % plan.control_every == 0) apply_controller(plan, genome, d);
+      mj_step(m, d);
+
+      if (Status s = warning_status(d, &r.reason); s != Status::kValid) {
+        r.status = s;
+        break;
+      }
+
+      // feet on the floor
+      std::array<bool, kLegs> touching{};
+      for (int c = 0; c < d->ncon; ++c) {
+        const mjContact& con = d->contact[c];
+        int other = -1, leg = plan.leg_of_geom[con.geom1];
+        if (leg >= 0) {
+          other = con.geom2;
+        } else if ((leg = plan.leg_of_geom[con.geom2]) >= 0) {
+          other = con.geom1;
+        }
+        if (leg >= 0 && other == h.floor_geom) touching[leg] = true;
+      }
+      for (int l = 0; l < kLegs; ++l) foot_steps[l] += touching[l];
+      contact_sum += d->ncon;
+
+      // orientation relative to the start
+      auto rel = quat_relative(start_quat, d->qpos + h.root_qpos + 3);
+      auto rpy = quat_to_roll_pitch_yaw(rel.data());
+      for (int a = 0; a < 3; ++a) {
+        orientation_steps[2 * a] += rpy[a] > kOrientationThreshold;
+        orientation_steps[2 * a + 1] += rpy[a] < -kOrientationThreshold;
+      }
+
+      // streams at 10 Hz, with the plausibility check on the torso
+      if ((step + 1) % plan.record_every == 0) {
+        int t = (step + 1) / plan.record_every - 1;
+        Pose p = torso_pose(h, d);
+        if (!std::isfinite(p.x + p.y + p.z) || p.z > kMaxTorsoHeight ||
+            std::hypot(p.x - start.x, p.y - start.y) > kMaxHorizontalTravel) {
+          r.status = Status::kFlyingOff;
+          r.reason = "torso left the plausible region at t = " + std::to_string(d->time) + " s";
+          break;
+        }
+        for (int l = 0; l < kLegs; ++l) {
+          r.streams[(2 * l) * kSamples + t] = d->qpos[h.hip_qpos[l]];
+          r.streams[(2 * l + 1) * kSamples + t] = d->qpos[h.knee_qpos[l]];
+        }
+        const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
+        for (int k = 0; k < 6; ++k) r.streams[(12 + k) * kSamples + t] = values[k];
+      }
+    }
+    r.steps = step + (r.status == Status::kValid ? 0 : 1);
+
+    // summaries
+    const double n = std::max<double>(1, r.steps);
+    for (int l = 0; l < kLegs; ++l) r.duty_factor[l] = foot_steps[l] / n;
+    for (int k = 0; k < 6; ++k) r.body_orientation[k] = orientation_steps[k] / n;
+    r.mean_contacts = contact_sum / n;
+    r.final_pose = torso_pose(h, d);
+    const double dx = r.final_pose.x - start.x, dy = r.final_pose.y - start.y;
+    const double c = std::cos(start.yaw), s = std::sin(start.yaw);
+    auto rel = quat_relative(start_quat, d->qpos + h.root_qpos + 3);
+    auto rpy = quat_to_roll_pitch_yaw(rel.data());
+    r.final_pose_initial = {c * dx + s * dy, -s * dx + c * dy, r.final_pose.z - start.z,
+                            rpy[0],          rpy[1],           rpy[2]};
+  } catch (const std::exception& e) {
+    r.status = Status::kSimulatorError;
+    r.reason = e.what();
+  }
+  return r;
+}
+
+}  // namespace ruda

@@ -1,0 +1,46 @@
+// One episode: reset an mjData, run the controller for 3 s, record what the tasks need.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/evaluation.h"
+#include "engine/hexapod.h"
+
+namespace ruda {
+
+inline constexpr double kEpisodeSeconds = 3.0;
+inline constexpr double kControlHz = 50.0;
+inline constexpr double kRecordHz = 10.0;
+
+// limits beyond which an episode is called unstable: no servo-driven 2.5 kg robot leaves the
+// ground by a metre or moves 10 m in 3 s
+inline constexpr double kMaxTorsoHeight = 1.0;        // m above the floor
+inline constexpr double kMaxHorizontalTravel = 10.0;  // m from the start
+
+// the step counts an episode uses, derived from the model's timestep; immutable, shared
+struct EpisodePlan {
+  double timestep = 0;
+  int total_steps = 0;    // kEpisodeSeconds / timestep
+  int control_every = 0;  // steps between controller updates (50 Hz)
+  int record_every = 0;   // steps between stream samples (10 Hz)
+  HexapodLayout layout;
+  std::vector<signed char> leg_of_geom;  // (ngeom) leg whose foot a geom is, or -1
+};
+
+// checks that the timestep divides the control and record periods; throws MujocoError if not
+EpisodePlan make_episode_plan(const mjModel* m);
+
+// runs the genome's controller for one episode on d (reset first, so d's history does not
+// matter) and returns what it recorded, tagged with index. never throws: trouble becomes a
+// status with a reason. safe from many threads at once, each with its own d
+EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
+                             std::span<const double> genome, std::int64_t index);
+
+// the controller's inputs read from d's joint state (see controller.h for the scaling)
+void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* inputs24);
+
+}  // namespace ruda

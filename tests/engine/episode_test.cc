@@ -1,0 +1,134 @@
+#include "engine/episode.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "engine/controller.h"
+#include "engine/random_genomes.h"
+#include "tests/engine/test_models.h"
+
+namespace ruda {
+namespace {
+
+using testing::hexapod_model;
+using testing::results_identical;
+
+class EpisodeTest : public ::testing::Test {
+ protected:
+  const mjModel* m = hexapod_model();
+  EpisodePlan plan = make_episode_plan(m);
+  DataPtr d = make_data(m);
+
+  EvaluationResult run(const Genome& g) { return run_episode(m, plan, d.get(), g, 0); }
+  double stream(const EvaluationResult& r, int s, int t) { return r.streams[s * kSamples + t]; }
+};
+
+TEST_F(EpisodeTest, StandsStillUnderNeutralControl) {
+  EvaluationResult r = run(Genome(kGenomeSize, 0.0));
+  ASSERT_TRUE(r.valid()) << r.reason;
+  for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d->warning[w].number, 0) << "warning " << w;
+  // after settling (1 s) the torso neither sinks nor tilts nor drifts
+  const double z1 = stream(r, 14, 9), z3 = stream(r, 14, 29);
+  EXPECT_GT(z3, 0.10);
+  EXPECT_LT(std::abs(z3 - z1), 0.005);
+  EXPECT_LT(std::hypot(r.final_pose.x, r.final_pose.y), 0.005);
+  EXPECT_LT(std::abs(r.final_pose.roll), 0.01);
+  EXPECT_LT(std::abs(r.final_pose.pitch), 0.01);
+  EXPECT_LT(std::abs(r.final_pose.yaw), 0.01);
+}
+
+TEST_F(EpisodeTest, DutyFactorIsNearOneWhenStanding) {
+  EvaluationResult r = run(Genome(kGenomeSize, 0.0));
+  for (double f : r.duty_factor) EXPECT_GT(f, 0.95);
+  for (double f : r.body_orientation) EXPECT_LT(f, 0.05);
+}
+
+TEST_F(EpisodeTest, SameGenomeTwiceGivesIdenticalBytes) {
+  Genome g = random_genome(3, 1);
+  EvaluationResult a = run(g);
+  run(random_genome(3, 2));  // something else in between on the same mjData
+  EvaluationResult b = run(g);
+  EXPECT_TRUE(results_identical(a, b));
+}
+
+TEST_F(EpisodeTest, ReusedDataMatchesFreshData) {
+  // the reused mjData has a full history (warm-start included); a fresh one has none
+  for (int i = 0; i < 3; ++i) run(random_genome(5, i));
+  Genome g = random_genome(5, 9);
+  EvaluationResult reused = run(g);
+  DataPtr fresh = make_data(m);
+  EXPECT_TRUE(results_identical(reused, run_episode(m, plan, fresh.get(), g, 0)));
+}
+
+TEST_F(EpisodeTest, StreamsHavePlausibleValues) {
+  EvaluationResult r = run(random_genome(11, 0));
+  ASSERT_TRUE(r.valid()) << r.reason;
+  EXPECT_EQ(r.steps, plan.total_steps);
+  EXPECT_EQ(plan.total_steps * plan.timestep, 3.0);
+  for (int s = 0; s < 12; ++s) {
+    for (int t = 0; t < kSamples; ++t) EXPECT_LE(std::abs(stream(r, s, t)), 1.5708 + 0.05);
+  }
+  for (int t = 0; t < kSamples; ++t) {
+    EXPECT_LT(std::abs(stream(r, 12, t)), 2.0);
+    EXPECT_GT(stream(r, 14, t), 0.0);
+    EXPECT_LT(stream(r, 14, t), 0.5);
+    for (int s = 15; s < 18; ++s) EXPECT_LE(std::abs(stream(r, s, t)), M_PI);
+  }
+  // the last sample is the final pose
+  EXPECT_EQ(stream(r, 12, kSamples - 1), r.final_pose.x);
+  EXPECT_EQ(stream(r, 17, kSamples - 1), r.final_pose.yaw);
+  // the robot starts at the origin facing +x: both frames agree
+  EXPECT_NEAR(r.final_pose_initial.x, r.final_pose.x, 1e-12);
+  EXPECT_NEAR(r.final_pose_initial.y, r.final_pose.y, 1e-12);
+  for (double f : r.duty_factor) EXPECT_TRUE(f >= 0 && f <= 1);
+}
+
+TEST_F(EpisodeTest, RandomControllersMoveTheRobot) {
+  double moved = 0;
+  for (int i = 0; i < 8; ++i) {
+    EvaluationResult r = run(random_genome(13, i));
+    moved = std::max(moved, std::hypot(r.final_pose.x, r.final_pose.y));
+  }
+  EXPECT_GT(moved, 0.1);
+}
+
+TEST_F(EpisodeTest, NaNGenomeIsInvalidWithAReason) {
+  Genome g(kGenomeSize, 0.1);
+  g[100] = std::numeric_limits<double>::quiet_NaN();
+  EvaluationResult r = run(g);
+  EXPECT_EQ(r.status, Status::kBadGenome);
+  EXPECT_EQ(r.reason, "genome value 100 is not finite");
+}
+
+TEST_F(EpisodeTest, WrongLengthGenomeIsInvalidWithAReason) {
+  EvaluationResult r = run(Genome(12, 0.0));
+  EXPECT_EQ(r.status, Status::kBadGenome);
+  EXPECT_EQ(r.reason, "genome has 12 values, expected 308");
+}
+
+TEST_F(EpisodeTest, UnstableSimulationIsMarkedInvalid) {
+  // a timestep far too large for the servos makes the joints blow up
+  ModelPtr coarse(mj_copyModel(nullptr, m));
+  coarse->opt.timestep = 0.1 / 3;  // divides 0.1 s but not 0.02 s: rejected
+  EXPECT_THROW(make_episode_plan(coarse.get()), MujocoError);
+  coarse->opt.timestep = 0.02;
+  for (int i = 0; i < coarse->nv; ++i) coarse->dof_damping[i] = 0;
+  for (int u = 0; u < coarse->nu; ++u) {
+    coarse->actuator_gainprm[u * mjNGAIN] = 1e6;
+    coarse->actuator_biasprm[u * mjNBIAS + 1] = -1e6;
+    coarse->actuator_forcelimited[u] = 0;
+  }
+  EpisodePlan coarse_plan = make_episode_plan(coarse.get());
+  DataPtr cd = make_data(coarse.get());
+  EvaluationResult r = run_episode(coarse.get(), coarse_plan, cd.get(), random_genome(1, 0), 4);
+  EXPECT_FALSE(r.valid());
+  EXPECT_TRUE(r.status == Status::kNumericalFailure || r.status == Status::kFlyingOff)
+      << status_name(r.status);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_EQ(r.index, 4);
+}
+
+}  // namespace
+}  // namespace ruda

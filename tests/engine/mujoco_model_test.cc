@@ -1,0 +1,90 @@
+#include "engine/mujoco_model.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "engine/episode.h"
+#include "engine/hexapod.h"
+#include "tests/engine/test_models.h"
+
+namespace ruda {
+namespace {
+
+std::string read_hexapod_xml() {
+  std::ifstream in(std::string(RUDA_SOURCE_DIR) + "/models/hexapod.xml");
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const MujocoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MujocoModelTest, MissingFileIsAnErrorNotAnExit) {
+  EXPECT_EQ(error_of([] { load_model("/no/such/hexapod.xml"); }),
+            "model file not found: /no/such/hexapod.xml");
+}
+
+TEST(MujocoModelTest, MalformedXmlIsAnErrorNamingTheProblem) {
+  std::string msg = error_of([] { load_model_from_string("<mujoco><worldbody><body>"); });
+  EXPECT_NE(msg.find("cannot load model"), std::string::npos) << msg;
+  msg = error_of([] {
+    load_model_from_string(
+        "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></worldbody></mujoco>");
+  });
+  EXPECT_NE(msg.find("cannot load model"), std::string::npos) << msg;
+}
+
+TEST(MujocoModelTest, MujocoErrorsThrowInsteadOfExiting) {
+  install_mujoco_handlers();
+  EXPECT_THROW(mju_error("deliberate"), MujocoError);
+}
+
+TEST(MujocoModelTest, HexapodLayoutFindsEveryPart) {
+  HexapodLayout h = find_hexapod_layout(testing::hexapod_model());
+  EXPECT_EQ(h.root_qpos, 0);
+  for (int l = 0; l < kLegs; ++l) {
+    EXPECT_GE(h.foot_geom[l], 0);
+    EXPECT_DOUBLE_EQ(h.hip_range_hi[l], 1.5708);
+  }
+}
+
+TEST(MujocoModelTest, HexapodHasTheRobotsMassesAndJoints) {
+  const mjModel* m = testing::hexapod_model();
+  EXPECT_EQ(m->njnt, 19);
+  EXPECT_EQ(m->nu, 18);
+  EXPECT_EQ(m->nv, 24);
+  double total = 0;
+  for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
+  EXPECT_NEAR(total, 2.468, 0.002);
+  for (int u = 0; u < m->nu; ++u) {
+    EXPECT_TRUE(m->actuator_forcelimited[u]);
+    EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * u + 1], 4.0);
+  }
+  EXPECT_GE(m->vis.global.offwidth, 640);
+  EXPECT_GE(m->vis.global.offheight, 480);
+}
+
+TEST(MujocoModelTest, ModelWithoutALegIsAnErrorNamingIt) {
+  std::string xml =
+      std::regex_replace(read_hexapod_xml(), std::regex("name=\"foot_3\""), "name=\"toe_3\"");
+  ModelPtr m = load_model_from_string(xml);
+  EXPECT_EQ(error_of([&] { find_hexapod_layout(m.get()); }), "model has no geom named 'foot_3'");
+}
+
+TEST(MujocoModelTest, TimestepThatDoesNotDivideTheControlPeriodIsAnError) {
+  ModelPtr m(mj_copyModel(nullptr, testing::hexapod_model()));
+  m->opt.timestep = 0.003;
+  EXPECT_NE(error_of([&] { make_episode_plan(m.get()); }).find("does not divide"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace ruda

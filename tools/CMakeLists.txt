@@ -1,0 +1,12 @@
+add_executable(ruda
+  main.cc
+  atomic_file.cc
+  command_options.cc
+  bench_command.cc
+  eval_command.cc
+  progress.cc
+)
+target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(ruda PRIVATE ruda_engine CLI11::CLI11)
+# the binary sits in build/, next to models/ one level up in the source tree
+set_target_properties(ruda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,46 @@
+#include "tools/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace ruda {
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  auto fail = [&](const char* what) {
+    throw std::runtime_error(std::string("cannot write ") + path + ": " + what + " (" +
+                             std::strerror(errno) + ")");
+  };
+  std::string tmp = path + ".tmp-XXXXXX";
+  int fd = mkstemp(tmp.data());
+  if (fd < 0) fail("cannot create a temporary file");
+  size_t written = 0;
+  while (written < text.size()) {
+    ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      close(fd);
+      std::remove(tmp.c_str());
+      fail("write failed");
+    }
+    written += static_cast<size_t>(n);
+  }
+  if (fsync(fd) != 0 || close(fd) != 0) {
+    std::remove(tmp.c_str());
+    fail("flush failed");
+  }
+  // mkstemp makes the file 0600; give it the usual permissions
+  chmod(tmp.c_str(), 0644);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    fail("rename failed");
+  }
+}
+
+}  // namespace ruda

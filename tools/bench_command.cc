@@ -1,0 +1,160 @@
+// ruda bench: engine throughput against bare mj_step, and the timestep convergence study.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "engine/convergence.h"
+#include "engine/mujoco_model.h"
+#include "engine/throughput.h"
+#include "tools/commands.h"
+#include "tools/progress.h"
+
+namespace ruda {
+namespace {
+
+struct BenchOptions {
+  std::string model;
+  int threads = 0;
+  bool json = false;
+  double seconds = 6;
+  std::uint64_t seed = 1;
+  bool convergence = false;
+  int controllers = 200;
+  std::vector<double> timesteps = {0.001, 0.002, 0.004, 0.005, 0.01};
+  double reference = 0.0005;
+};
+
+std::string machine_description() {
+  return std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
+int run_throughput(const BenchOptions& o, const mjModel* m) {
+  Progress progress("bench", 100, "%");
+  ThroughputReport r = measure_throughput(m, o.threads, o.seconds, o.seed,
+                                          [&](double f) { progress.update(100 * f); });
+  if (o.json) {
+    nlohmann::json j = {{"steps_per_s", r.steps_per_s},
+                        {"evals_per_s", r.evals_per_s},
+                        {"threads", r.threads},
+                        {"timestep", r.timestep},
+                        {"contacts_per_step", r.contacts_per_step},
+                        {"bare_steps_per_s", r.bare_steps_per_s},
+                        {"bare_contacts_per_step", r.bare_contacts_per_step},
+                        {"ratio_to_bare", r.ratio()},
+                        {"rounds", r.rounds},
+                        {"evaluations", r.evaluations},
+                        {"mujoco_version", mujoco_version()},
+                        {"machine", machine_description()}};
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("model            %s (timestep %g s)\n", o.model.c_str(), r.timestep);
+  std::printf("threads          %d (%s)\n", r.threads, machine_description().c_str());
+  std::printf("engine           %.0f mj_step/s  %.1f evaluations/s  %.2f contacts/step\n",
+              r.steps_per_s, r.evals_per_s, r.contacts_per_step);
+  std::printf("bare mj_step     %.0f mj_step/s  %.2f contacts/step\n", r.bare_steps_per_s,
+              r.bare_contacts_per_step);
+  std::printf("ratio            %.3f (medians of %d alternating rounds, %ld evaluations)\n",
+              r.ratio(), r.rounds, r.evaluations);
+  return 0;
+}
+
+nlohmann::json row_to_json(const ConvergenceRow& r) {
+  auto st = [](const ErrorStats& e) {
+    return nlohmann::json{{"median", e.median}, {"p90", e.p90}};
+  };
+  return {{"timestep", r.timestep},
+          {"steps_per_s", r.steps_per_s},
+          {"evals_per_s", r.evals_per_s},
+          {"invalid", r.invalid},
+          {"xy_error_0_5s", st(r.xy_early)},
+          {"xy_error", st(r.xy)},
+          {"yaw_error", st(r.yaw)},
+          {"duty_error", st(r.duty)},
+          {"ks_distance", r.ks_distance},
+          {"ks_duty", r.ks_duty},
+          {"standing_height", r.standing_height}};
+}
+
+void print_row(const char* label, const ConvergenceRow& r) {
+  std::printf(
+      "| %s | %.4f / %.4f | %.3f / %.3f | %.2f / %.2f | %.3f / %.3f | %.3f | %.3f | %.4f | %d | "
+      "%.0f | %.1f |\n",
+      label, r.xy_early.median, r.xy_early.p90, r.xy.median, r.xy.p90, r.yaw.median, r.yaw.p90,
+      r.duty.median, r.duty.p90, r.ks_distance, r.ks_duty, r.standing_height, r.invalid,
+      r.steps_per_s, r.evals_per_s);
+}
+
+int run_convergence(const BenchOptions& o, const mjModel* m) {
+  Progress progress("convergence", 100, "%");
+  ConvergenceStudy s =
+      run_convergence_study(m, o.timesteps, o.reference, o.controllers, o.seed, o.threads,
+                            [&](double f) { progress.update(100 * f); });
+  if (o.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : s.rows) rows.push_back(row_to_json(r));
+    std::cout << nlohmann::json{{"reference_timestep", s.reference_timestep},
+                                {"controllers", s.controllers},
+                                {"reference_invalid", s.reference_invalid},
+                                {"reference_standing_height", s.reference_standing_height},
+                                {"floor", row_to_json(s.floor)},
+                                {"rows", rows}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::printf(
+      "%d random controllers (seed %llu) against dt = %g s (%d invalid there; standing "
+      "height %.4f m)\nerrors as median / 90th percentile; KS: two-sample "
+      "Kolmogorov-Smirnov statistic against the reference (5%% critical value %.3f)\n\n",
+      s.controllers, static_cast<unsigned long long>(o.seed), s.reference_timestep,
+      s.reference_invalid, s.reference_standing_height, 1.358 * std::sqrt(2.0 / s.controllers));
+  std::printf(
+      "| dt (s) | xy err at 0.5 s (m) | final xy err (m) | final yaw err (rad) | "
+      "duty err | KS dist | KS duty | standing z (m) | invalid | mj_step/s | evals/s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::string floor_label = std::to_string(s.floor.timestep).substr(0, 7) + " (floor)";
+  print_row(floor_label.c_str(), s.floor);
+  for (const auto& r : s.rows) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", r.timestep);
+    print_row(label, r);
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandAction add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "bench", "measure evaluations/s against bare mj_step, or run the timestep study");
+  add_threads_option(sub, o->threads);
+  add_model_option(sub, o->model);
+  sub->add_flag("--json", o->json, "print one JSON object");
+  sub->add_option("--seconds", o->seconds, "approximate duration of the throughput measurement")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of the random controllers")->capture_default_str();
+  sub->add_flag("--convergence", o->convergence,
+                "run the timestep convergence study instead of the throughput benchmark");
+  sub->add_option("--controllers", o->controllers, "random controllers in the study")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_option("--timesteps", o->timesteps, "timesteps to compare (s)")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-5, 0.1))
+      ->capture_default_str();
+  sub->add_option("--reference", o->reference, "reference timestep (s)")
+      ->check(CLI::Range(1e-5, 0.1))
+      ->capture_default_str();
+  return [o] {
+    ModelPtr m = load_model(o->model);
+    return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());
+  };
+}
+
+}  // namespace ruda

@@ -1,0 +1,25 @@
+// The CLI's subcommands: each registers its options on the app and runs when chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace ruda {
+
+// a registered subcommand's action, run after parsing; returns the exit code
+using CommandAction = std::function<int()>;
+
+CommandAction add_eval_command(CLI::App& app);
+CommandAction add_bench_command(CLI::App& app);
+
+}  // namespace ruda
+
+namespace ruda {
+
+// --model PATH, defaulting to the hexapod found by default_model_path()
+void add_model_option(CLI::App* sub, std::string& path);
+
+// --threads T, 0 meaning every core
+void add_threads_option(CLI::App* sub, int& threads);
+
+}  // namespace ruda

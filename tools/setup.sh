@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ruda needs (skipped when all are present) and builds into build/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# what each package is for is in README.md ("Dependencies")
+PACKAGES=(
+  cmake g++ make
+  libmujoco-dev libmujoco-samples libqhull-dev libopengl-dev
+  libeigen3-dev nlohmann-json3-dev libgtest-dev libconcurrentqueue-dev libcli11-dev
+  clang libomp-dev libclang-rt-dev clang-format
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"

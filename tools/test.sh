@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs every test: the Release suite, the suite again under AddressSanitizer
+# and UndefinedBehaviorSanitizer, and the threaded suites under ThreadSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+tools/setup.sh
+
+echo "== tests (Release)"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRUDA_SANITIZE=address,undefined >/dev/null
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+# gcc's libgomp is invisible to ThreadSanitizer; clang with LLVM's libomp and its Archer tool
+# tells TSan about OpenMP's synchronisation
+echo "== threaded tests (ThreadSanitizer, clang + libomp + Archer)"
+CC=clang CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DRUDA_SANITIZE=thread >/dev/null
+cmake --build build-tsan -j"$jobs" --target engine_tests
+archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | head -n 1)
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 suppressions=$PWD/tests/tsan.supp" \
+  OMP_TOOL_LIBRARIES="$archer" \
+  ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'ResultQueue|BatchEvaluator'
