@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/controller.h"
+#include "engine/float_mode.h"
 #include "engine/mujoco_model.h"
 #include "engine/orientation.h"
 
@@ -98,6 +99,7 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
     return r;
   }
   const HexapodLayout& h = plan.layout;
+  FlushSubnormals float_mode;
   try {
     // a full reset (warm-start included) makes the episode independent of d's past
     mj_resetData(m, d);

@@ -5,9 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <random>
 
 #include "engine/batch_evaluator.h"
+#include "engine/controller.h"
+#include "engine/float_mode.h"
 #include "engine/random_genomes.h"
 
 namespace ruda {
@@ -24,7 +29,8 @@ struct BareRound {
   double contacts_per_step;
 };
 
-// each thread steps its own data `steps` times; the data keep their state between rounds
+// what `mujoco-testspeed MODEL steps threads` does: each thread resets its own data once and
+// steps it `steps` times
 BareRound bare_round(const mjModel* m, std::vector<DataPtr>& data, long steps, std::uint64_t seed) {
   const int threads = static_cast<int>(data.size());
   std::vector<long> contacts(threads, 0);
@@ -33,6 +39,8 @@ BareRound bare_round(const mjModel* m, std::vector<DataPtr>& data, long steps, s
   {
     const int t = omp_get_thread_num();
     mjData* d = data[t].get();
+    FlushSubnormals float_mode;  // the engine's mode, for a like-for-like comparison
+    mj_resetData(m, d);
     std::mt19937_64 gen(mix_seed(seed + t));
     long ncon = 0;
     for (long s = 0; s < steps; ++s) {
@@ -50,6 +58,26 @@ BareRound bare_round(const mjModel* m, std::vector<DataPtr>& data, long steps, s
   return {total / wall, ncon / total};
 }
 
+struct EvalRound {
+  double evals_per_s;
+  double steps_per_s;
+  long steps;
+  double contacts;  // summed over steps
+};
+
+EvalRound eval_round(Evaluator& evaluator, const std::vector<Genome>& genomes) {
+  auto t0 = Clock::now();
+  std::vector<EvaluationResult> results = evaluator.evaluate(genomes);
+  double wall = seconds_since(t0);
+  EvalRound r{genomes.size() / wall, 0, 0, 0};
+  for (const auto& res : results) {
+    r.steps += res.steps;
+    r.contacts += res.mean_contacts * res.steps;
+  }
+  r.steps_per_s = r.steps / wall;
+  return r;
+}
+
 }  // namespace
 
 double quantile(std::vector<double> v, double q) {
@@ -63,55 +91,75 @@ double quantile(std::vector<double> v, double q) {
 
 double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
+double run_mujoco_testspeed(const std::string& model, long steps, int threads) {
+  std::string cmd = "mujoco-testspeed '" + model + "' " + std::to_string(steps) + " " +
+                    std::to_string(threads) + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return 0;
+  // "Total steps per second : N" with several threads, "Steps per second : N" with one; the
+  // first such line is the total
+  double rate = 0;
+  char line[256];
+  while (std::fgets(line, sizeof line, pipe)) {
+    const char* p = std::strstr(line, "teps per second");
+    const char* colon = p ? std::strchr(p, ':') : nullptr;
+    if (colon && rate == 0) rate = std::atof(colon + 1);
+  }
+  return pclose(pipe) == 0 ? rate : 0;
+}
+
 ThroughputReport measure_throughput(const mjModel* m, int threads, double seconds,
-                                    std::uint64_t seed,
+                                    std::uint64_t seed, const std::string& testspeed_model,
                                     const std::function<void(double)>& progress) {
   BatchEvaluator evaluator(m, threads);
-  const EpisodePlan& plan = evaluator.plan();
   ThroughputReport rep;
   rep.threads = evaluator.concurrency();
   rep.timestep = m->opt.timestep;
 
-  // bare data: reset once, like testspeed
   std::vector<DataPtr> data;
-  for (int t = 0; t < rep.threads; ++t) {
-    data.push_back(make_data(m));
-    mj_resetData(m, data.back().get());
-  }
+  for (int t = 0; t < rep.threads; ++t) data.push_back(make_data(m));
 
-  // a round is 16 episodes per thread, about half a second at 50 k steps/s
+  // a round: 16 episodes per thread, and 20000 bare steps per thread (the testspeed
+  // command); about half a second each at 50 k steps/s per thread
   const int per_round = 16 * rep.threads;
-  const long bare_steps = 16L * plan.total_steps;
-  std::vector<double> eval_rates, step_rates, bare_rates, bare_contacts;
-  double eval_contacts = 0;
-  long eval_steps = 0;
+  const long bare_steps = 20000;
+  const std::vector<Genome> neutral(per_round, Genome(kGenomeSize, 0.0));
+  std::vector<double> eval_rates, step_rates, neutral_rates, bare_rates, bare_contacts, testspeed;
+  double eval_contacts = 0, neutral_contacts = 0;
+  long eval_steps = 0, neutral_steps = 0;
   auto start = Clock::now();
   for (int round = 0; round < 3 || seconds_since(start) < seconds; ++round) {
     BareRound b = bare_round(m, data, bare_steps, seed + round);
     bare_rates.push_back(b.steps_per_s);
     bare_contacts.push_back(b.contacts_per_step);
 
-    std::vector<Genome> genomes = random_genomes(mix_seed(seed) + round, per_round);
-    auto t0 = Clock::now();
-    std::vector<EvaluationResult> results = evaluator.evaluate(genomes);
-    double wall = seconds_since(t0);
-    long steps = 0;
-    for (const auto& r : results) {
-      steps += r.steps;
-      eval_contacts += r.mean_contacts * r.steps;
-    }
-    eval_steps += steps;
-    eval_rates.push_back(per_round / wall);
-    step_rates.push_back(steps / wall);
+    EvalRound e = eval_round(evaluator, random_genomes(mix_seed(seed) + round, per_round));
+    eval_rates.push_back(e.evals_per_s);
+    step_rates.push_back(e.steps_per_s);
+    eval_steps += e.steps;
+    eval_contacts += e.contacts;
     rep.evaluations += per_round;
+
+    EvalRound n = eval_round(evaluator, neutral);
+    neutral_rates.push_back(n.steps_per_s);
+    neutral_steps += n.steps;
+    neutral_contacts += n.contacts;
+
+    if (!testspeed_model.empty()) {
+      testspeed.push_back(run_mujoco_testspeed(testspeed_model, bare_steps, rep.threads));
+    }
+
     rep.rounds = round + 1;
     if (progress) progress(std::min(1.0, seconds_since(start) / seconds));
   }
   rep.steps_per_s = median(step_rates);
   rep.evals_per_s = median(eval_rates);
   rep.contacts_per_step = eval_steps ? eval_contacts / eval_steps : 0;
+  rep.neutral_steps_per_s = median(neutral_rates);
+  rep.neutral_contacts_per_step = neutral_steps ? neutral_contacts / neutral_steps : 0;
   rep.bare_steps_per_s = median(bare_rates);
   rep.bare_contacts_per_step = median(bare_contacts);
+  rep.testspeed_steps_per_s = median(testspeed);
   return rep;
 }
 

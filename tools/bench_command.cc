@@ -22,6 +22,7 @@ struct BenchOptions {
   double seconds = 6;
   std::uint64_t seed = 1;
   bool convergence = false;
+  bool testspeed = false;
   int controllers = 200;
   std::vector<double> timesteps = {0.001, 0.002, 0.004, 0.005, 0.01};
   double reference = 0.0005;
@@ -33,8 +34,9 @@ std::string machine_description() {
 
 int run_throughput(const BenchOptions& o, const mjModel* m) {
   Progress progress("bench", 100, "%");
-  ThroughputReport r = measure_throughput(m, o.threads, o.seconds, o.seed,
-                                          [&](double f) { progress.update(100 * f); });
+  ThroughputReport r =
+      measure_throughput(m, o.threads, o.seconds, o.seed, o.testspeed ? o.model : std::string(),
+                         [&](double f) { progress.update(100 * f); });
   if (o.json) {
     nlohmann::json j = {{"steps_per_s", r.steps_per_s},
                         {"evals_per_s", r.evals_per_s},
@@ -44,7 +46,11 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
                         {"bare_steps_per_s", r.bare_steps_per_s},
                         {"bare_contacts_per_step", r.bare_contacts_per_step},
                         {"ratio_to_bare", r.ratio()},
+                        {"neutral_steps_per_s", r.neutral_steps_per_s},
+                        {"neutral_contacts_per_step", r.neutral_contacts_per_step},
+                        {"neutral_ratio_to_bare", r.neutral_ratio()},
                         {"rounds", r.rounds},
+                        {"testspeed_steps_per_s", r.testspeed_steps_per_s},
                         {"evaluations", r.evaluations},
                         {"mujoco_version", mujoco_version()},
                         {"machine", machine_description()}};
@@ -57,8 +63,16 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
               r.steps_per_s, r.evals_per_s, r.contacts_per_step);
   std::printf("bare mj_step     %.0f mj_step/s  %.2f contacts/step\n", r.bare_steps_per_s,
               r.bare_contacts_per_step);
-  std::printf("ratio            %.3f (medians of %d alternating rounds, %ld evaluations)\n",
-              r.ratio(), r.rounds, r.evaluations);
+  if (o.testspeed) {
+    std::printf("mujoco-testspeed %.0f mj_step/s  (%s 20000 %d; no flush-to-zero)\n",
+                r.testspeed_steps_per_s, o.model.c_str(), r.threads);
+  }
+  std::printf("engine, neutral  %.0f mj_step/s  %.2f contacts/step (the bare loop's workload)\n",
+              r.neutral_steps_per_s, r.neutral_contacts_per_step);
+  std::printf(
+      "ratio            %.3f random / bare, %.3f neutral / bare (medians of %d alternating "
+      "rounds, %ld random evaluations)\n",
+      r.ratio(), r.neutral_ratio(), r.rounds, r.evaluations);
   return 0;
 }
 
@@ -139,6 +153,8 @@ CommandAction add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of the random controllers")->capture_default_str();
+  sub->add_flag("--testspeed", o->testspeed,
+                "also run mujoco-testspeed (libmujoco-samples) on the model in every round");
   sub->add_flag("--convergence", o->convergence,
                 "run the timestep convergence study instead of the throughput benchmark");
   sub->add_option("--controllers", o->controllers, "random controllers in the study")
