@@ -10,6 +10,15 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
+# the auto-encoder's matrix products are 2.3x faster with the machine's vector units (AVX2/FMA,
+# measured); the build runs where it is used, and results stay deterministic on a given machine.
+# every target gets the same flags: Eigen's alignment must agree across translation units.
+# AVX-512 is left out: no faster here, and gcc 12 warns falsely inside its intrinsics
+option(RUDA_NATIVE "build for this machine's CPU (-march=native)" ON)
+if(RUDA_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
+
 # sanitizer builds (tools/test.sh): RUDA_SANITIZE=address,undefined or thread
 set(RUDA_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...)")
 if(RUDA_SANITIZE)
@@ -31,6 +40,8 @@ find_path(CONCURRENTQUEUE_INCLUDE_DIR concurrentqueue/blockingconcurrentqueue.h 
 add_compile_definitions(RUDA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUDA_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(engine)
+add_subdirectory(qd)
+add_subdirectory(tasks)
 add_subdirectory(tools)
 
 include(CTest)

@@ -14,6 +14,29 @@ target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# QD suites: no physics
+add_executable(qd_tests
+  qd/archive_test.cc
+  qd/container_size_control_test.cc
+  qd/conv_autoencoder_test.cc
+  qd/descriptor_source_test.cc
+  qd/nn_layers_test.cc
+  qd/pca_encoder_test.cc
+  qd/qd_loop_test.cc
+  qd/variation_test.cc
+)
+target_include_directories(qd_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(qd_tests PRIVATE ruda_qd GTest::gtest_main)
+gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# tasks: the simulation bound to the QD code
+add_executable(tasks_tests
+  tasks/hexapod_scorer_test.cc
+)
+target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
+gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # the command line: bad input gives a one-line error and a non-zero exit
 set(RUDA_BIN $<TARGET_FILE:ruda>)
 add_test(NAME cli.help COMMAND ${RUDA_BIN} --help)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the Release suite, the suite again under AddressSanitizer
-# and UndefinedBehaviorSanitizer, and the threaded suites under ThreadSanitizer.
+# and UndefinedBehaviorSanitizer, and the threaded suites (queue, batch evaluator, auto-encoder
+# training, QD loop) under ThreadSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -21,8 +22,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print
 echo "== threaded tests (ThreadSanitizer, clang + libomp + Archer)"
 CC=clang CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DRUDA_SANITIZE=thread >/dev/null
-cmake --build build-tsan -j"$jobs" --target engine_tests
+cmake --build build-tsan -j"$jobs" --target engine_tests qd_tests tasks_tests
 archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | head -n 1)
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 suppressions=$PWD/tests/tsan.supp" \
   OMP_TOOL_LIBRARIES="$archer" \
-  ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'ResultQueue|BatchEvaluator'
+  ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'ResultQueue|BatchEvaluator|ConvAutoEncoder|QdLoop|HexapodAurora'

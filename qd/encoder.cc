@@ -1,0 +1,16 @@
+#include "qd/encoder.h"
+
+namespace ruda {
+
+void FeatureScaling::fit(const RowMatrix& rows, double offset) {
+  const double n = static_cast<double>(rows.rows());
+  mean = rows.colwise().mean().transpose();
+  Eigen::VectorXd var = (rows.rowwise() - mean.transpose()).colwise().squaredNorm().transpose() / n;
+  scale = (var.array().sqrt() + offset).inverse().matrix();
+}
+
+RowMatrix FeatureScaling::apply(const RowMatrix& rows) const {
+  return (rows.rowwise() - mean.transpose()).array().rowwise() * scale.transpose().array();
+}
+
+}  // namespace ruda

@@ -1,0 +1,43 @@
+// Encoders: learn a low-dimensional descriptor from observations (one row per individual).
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+
+#include "qd/rng.h"
+#include "qd/types.h"
+
+namespace ruda {
+
+// what one training did
+struct TrainingReport {
+  double train_loss = std::numeric_limits<double>::quiet_NaN();       // MSE, normalised units
+  double validation_loss = std::numeric_limits<double>::quiet_NaN();  // MSE on held-out rows
+  int epochs = 0;
+  int rows = 0;
+  double seconds = 0;
+};
+
+// per-feature z-score: (x - mean) / (std + offset), fitted anew at every training
+struct FeatureScaling {
+  Eigen::VectorXd mean, scale;  // scale = 1 / (std + offset)
+  void fit(const RowMatrix& rows, double offset = 1e-3);
+  RowMatrix apply(const RowMatrix& rows) const;
+  bool fitted() const { return mean.size() > 0; }
+};
+
+class Encoder {
+ public:
+  virtual ~Encoder() = default;
+  virtual int latent_dimension() const = 0;
+  virtual int input_dimension() const = 0;
+  // fits the encoder to observations; every random draw comes from rng. weights carry over
+  // between calls when the encoder has any
+  virtual TrainingReport train(const RowMatrix& observations, Rng& rng) = 0;
+  // the descriptors of observations (n x latent); throws std::logic_error before any training
+  virtual RowMatrix encode(const RowMatrix& observations) const = 0;
+  // the reconstruction MSE of observations in normalised units
+  virtual double reconstruction_loss(const RowMatrix& observations) const = 0;
+};
+
+}  // namespace ruda

@@ -1,0 +1,180 @@
+#include "qd/qd_loop.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ruda {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<const Individual*> pointers(const std::vector<Individual>& v) {
+  std::vector<const Individual*> out;
+  out.reserve(v.size());
+  for (const auto& i : v) out.push_back(&i);
+  return out;
+}
+
+}  // namespace
+
+QdLoop::QdLoop(LoopConfig config, Scorer& scorer, DescriptorSource& source, const Metric& metric)
+    : config_(config),
+      scorer_(scorer),
+      source_(source),
+      rng_(config.seed),
+      archive_(config.archive, &metric, 0.0) {}
+
+std::vector<const Individual*> QdLoop::elite_pointers() const {
+  return pointers(archive_.elites());
+}
+
+std::vector<Genome> QdLoop::offspring() {
+  std::vector<Genome> out;
+  if (iteration_ == 0 || archive_.empty()) {
+    const int n = (iteration_ == 0 ? config_.initial_batches : 1) * config_.batch_size;
+    for (int i = 0; i < n; ++i) {
+      out.push_back(random_genome(config_.genome_size, config_.mutation, rng_));
+    }
+    return out;
+  }
+  // parents first, then their mutations, in index order
+  for (std::size_t slot : select_uniform(archive_.size(), config_.batch_size, rng_)) {
+    out.push_back(archive_.elite(slot).genome);
+  }
+  for (Genome& g : out) polynomial_mutation(g, config_.mutation, rng_);
+  return out;
+}
+
+std::vector<Individual> QdLoop::evaluate(const std::vector<Genome>& genomes,
+                                         IterationStats& stats) {
+  auto t0 = Clock::now();
+  scorer_.submit(genomes);
+  std::vector<Scored> slots(genomes.size());
+  Scored s;
+  while (scorer_.next(s)) slots[s.index] = std::move(s);
+  std::vector<Individual> valid;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!slots[i].valid) {
+      ++stats.invalid;
+      continue;
+    }
+    Individual ind = std::move(slots[i].individual);
+    ind.genome = genomes[i];
+    ind.id = next_id_ + static_cast<std::int64_t>(i);
+    valid.push_back(std::move(ind));
+  }
+  next_id_ += static_cast<std::int64_t>(genomes.size());
+  stats.evaluated = static_cast<int>(genomes.size());
+  evaluations_ += stats.evaluated;
+  invalid_ += stats.invalid;
+  stats.evaluation_seconds = since(t0);
+  stats.evals_per_s = stats.evaluated / std::max(stats.evaluation_seconds, 1e-9);
+  return valid;
+}
+
+void QdLoop::insert(std::vector<Individual> individuals, IterationStats& stats) {
+  if (individuals.empty()) return;
+  RowMatrix descriptors = source_.describe(pointers(individuals));
+  if (archive_.empty()) {
+    archive_.set_threshold(initial_threshold(descriptors, config_.size_control.target));
+  }
+  double nov_sum = 0, nov_max = 0;
+  for (std::size_t i = 0; i < individuals.size(); ++i) {
+    const Eigen::VectorXd d = descriptors.row(static_cast<Eigen::Index>(i)).transpose();
+    const double nov = archive_.novelty(d);
+    nov_sum += nov;
+    nov_max = std::max(nov_max, nov);
+    switch (archive_.add(std::move(individuals[i]), d)) {
+      case AddStatus::kAdded:
+        ++stats.added;
+        break;
+      case AddStatus::kReplaced:
+        ++stats.replaced;
+        break;
+      case AddStatus::kRejected:
+        ++stats.rejected;
+        break;
+    }
+  }
+  stats.offspring_novelty_mean = nov_sum / static_cast<double>(individuals.size());
+  stats.offspring_novelty_max = nov_max;
+}
+
+void QdLoop::redescribe_and_refill() {
+  if (archive_.empty()) return;
+  archive_.refill(source_.describe(elite_pointers()));
+}
+
+IterationStats QdLoop::step() {
+  auto t0 = Clock::now();
+  IterationStats stats;
+  stats.iteration = iteration_;
+
+  // variation and evaluation
+  std::vector<Individual> fresh = evaluate(offspring(), stats);
+
+  // a learned source learns from the initial population before it can describe anything
+  const bool update_due =
+      source_.learns() && encoder_update_due(iteration_, config_.encoder_first_gap);
+  if (update_due && !source_.ready() && fresh.size() >= 2) {
+    auto te = Clock::now();
+    stats.training = source_.learn(pointers(fresh), rng_);
+    stats.encoder_updated = true;
+    stats.encoder_seconds += since(te);
+  }
+
+  // insertion
+  auto ta = Clock::now();
+  if (source_.ready()) insert(std::move(fresh), stats);
+  stats.archive_seconds += since(ta);
+
+  // encoder update on the archive: new descriptors, a new scale, a refill
+  if (update_due && !stats.encoder_updated && archive_.size() >= 2) {
+    auto te = Clock::now();
+    const double old_scale = initial_threshold(archive_.descriptors(), config_.size_control.target);
+    stats.training = source_.learn(elite_pointers(), rng_);
+    stats.encoder_updated = true;
+    RowMatrix descriptors = source_.describe(elite_pointers());
+    // keep the density size control has found, in the new descriptors' scale
+    const double new_scale = initial_threshold(descriptors, config_.size_control.target);
+    archive_.set_threshold(archive_.threshold() * new_scale / old_scale);
+    archive_.refill(std::move(descriptors));
+    stats.refilled = true;
+    stats.encoder_seconds += since(te);
+  }
+
+  // container size control
+  ta = Clock::now();
+  archive_.set_threshold(
+      next_threshold(archive_.threshold(), archive_.size(), config_.size_control));
+  if (refill_due(iteration_, config_.size_control) && !archive_.empty()) {
+    redescribe_and_refill();
+    stats.refilled = true;
+  }
+  stats.archive_seconds += since(ta);
+
+  // statistics
+  stats.archive_size = archive_.size();
+  stats.threshold = archive_.threshold();
+  double f_sum = 0, f_max = -std::numeric_limits<double>::infinity();
+  int f_count = 0;
+  for (const auto& e : archive_.elites()) {
+    if (std::isnan(e.fitness)) continue;
+    f_sum += e.fitness;
+    f_max = std::max(f_max, e.fitness);
+    ++f_count;
+  }
+  if (f_count) {
+    stats.fitness_mean = f_sum / f_count;
+    stats.fitness_max = f_max;
+  }
+  stats.seconds = since(t0);
+  ++iteration_;
+  return stats;
+}
+
+}  // namespace ruda

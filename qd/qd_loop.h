@@ -1,0 +1,92 @@
+// The generational QD loop shared by every variant (AURORA's, with pluggable descriptors):
+//
+//   select -> mutate -> evaluate (Scorer) -> describe -> add -> encoder update when due
+//          -> container size control (threshold step, periodic refill)
+//
+// Iteration 0 evaluates `initial_batches` batches of random genomes; a learned descriptor
+// source learns from them first (its update at iteration 0), and l starts from the bounding-box
+// rule (container_size_control.h). After an encoder update every elite is described anew, l is
+// rescaled by the change of the bounding-box rule between the old and the new descriptors (the
+// latent scale changes, the density size control has found should not), and the archive is
+// refilled. Every random draw comes from one generator
+// seeded once, in an order that does not depend on threads.
+#pragma once
+
+#include <chrono>
+#include <functional>
+
+#include "qd/archive.h"
+#include "qd/container_size_control.h"
+#include "qd/descriptor_source.h"
+#include "qd/rng.h"
+#include "qd/scorer.h"
+#include "qd/variation.h"
+
+namespace ruda {
+
+struct LoopConfig {
+  int batch_size = 128;     // offspring per iteration
+  int initial_batches = 2;  // random batches at iteration 0
+  std::size_t genome_size = 308;
+  int encoder_first_gap = 10;  // encoder updates at 0, 10, 30, 60, ...
+  ArchiveConfig archive;
+  SizeControlConfig size_control;
+  MutationConfig mutation;
+  std::uint64_t seed = 0;
+};
+
+// what one iteration did; NaN where nothing was measured
+struct IterationStats {
+  int iteration = 0;
+  std::size_t archive_size = 0;
+  double threshold = 0;
+  int evaluated = 0, invalid = 0, added = 0, replaced = 0, rejected = 0;
+  double offspring_novelty_mean = 0, offspring_novelty_max = 0;  // before insertion
+  double fitness_mean = kNoFitness, fitness_max = kNoFitness;    // over the archive
+  bool encoder_updated = false, refilled = false;
+  TrainingReport training;  // when encoder_updated
+  double seconds = 0;       // the whole iteration
+  double evaluation_seconds = 0, archive_seconds = 0, encoder_seconds = 0;
+  double evals_per_s = 0;
+};
+
+class QdLoop {
+ public:
+  // scorer, source and metric must outlive the loop
+  QdLoop(LoopConfig config, Scorer& scorer, DescriptorSource& source, const Metric& metric);
+
+  // runs the next iteration (the first call is iteration 0) and returns its statistics
+  IterationStats step();
+
+  int next_iteration() const { return iteration_; }
+  const Archive& archive() const { return archive_; }
+  Archive& archive() { return archive_; }
+  const LoopConfig& config() const { return config_; }
+  Rng& rng() { return rng_; }
+  long evaluations() const { return evaluations_; }
+  long invalid_evaluations() const { return invalid_; }
+
+  // replaces the metric (RUDA's relevance metric); takes effect at the next insertion
+  void set_metric(const Metric& metric) { archive_.set_metric(&metric); }
+
+  // describes every elite anew and refills the archive with them
+  void redescribe_and_refill();
+
+ private:
+  std::vector<Genome> offspring();
+  // evaluates genomes; valid individuals in index order, counts in stats
+  std::vector<Individual> evaluate(const std::vector<Genome>& genomes, IterationStats& stats);
+  void insert(std::vector<Individual> individuals, IterationStats& stats);
+  std::vector<const Individual*> elite_pointers() const;
+
+  LoopConfig config_;
+  Scorer& scorer_;
+  DescriptorSource& source_;
+  Rng rng_;
+  Archive archive_;
+  int iteration_ = 0;
+  long evaluations_ = 0, invalid_ = 0;
+  std::int64_t next_id_ = 0;
+};
+
+}  // namespace ruda

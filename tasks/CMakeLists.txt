@@ -1,0 +1,6 @@
+# tasks/ binds the simulation (engine/) to the QD code (qd/)
+add_library(ruda_tasks STATIC
+  hexapod_scorer.cc
+)
+target_include_directories(ruda_tasks PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ruda_tasks PUBLIC ruda_engine ruda_qd)

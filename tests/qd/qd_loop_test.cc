@@ -1,0 +1,91 @@
+#include "qd/qd_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "qd/conv_autoencoder.h"
+#include "qd/pca_encoder.h"
+#include "tests/qd/synthetic_scorer.h"
+
+namespace ruda {
+namespace {
+
+using testing::SyntheticScorer;
+
+LoopConfig synthetic_config() {
+  LoopConfig c;
+  c.batch_size = 32;
+  c.genome_size = testing::kSyntheticGenes;
+  c.size_control.target = 150;
+  c.size_control.alpha = 1e-4;
+  c.seed = 7;
+  return c;
+}
+
+TEST(QdLoopTest, AuroraFillsTheContainerOnASyntheticTask) {
+  SyntheticScorer scorer;
+  EuclideanMetric euclid;
+  LearnedDescriptors source(std::make_unique<PcaEncoder>(20, PcaConfig{2, true}));
+  QdLoop loop(synthetic_config(), scorer, source, euclid);
+  IterationStats first = loop.step();
+  EXPECT_EQ(first.evaluated, 64);
+  EXPECT_TRUE(first.encoder_updated);
+  EXPECT_GT(first.added, 0);
+  std::vector<std::size_t> sizes;
+  int updates = 1;
+  for (int i = 1; i < 200; ++i) {
+    IterationStats s = loop.step();
+    updates += s.encoder_updated;
+    EXPECT_EQ(s.added + s.replaced + s.rejected, 32);
+    if (i >= 150) sizes.push_back(s.archive_size);
+  }
+  EXPECT_EQ(updates, 6);  // 0, 10, 30, 60, 100, 150
+  for (std::size_t n : sizes) {
+    EXPECT_GT(n, 0.6 * 150);
+    EXPECT_LT(n, 1.4 * 150);
+  }
+  EXPECT_EQ(loop.evaluations(), 64 + 199 * 32);
+  // fitness statistics are over the archive
+  IterationStats s = loop.step();
+  EXPECT_LE(s.fitness_max, 0.0);
+  EXPECT_LE(s.fitness_mean, s.fitness_max);
+}
+
+TEST(QdLoopTest, HandCodedAndMeanStreamSourcesRunWithoutUpdates) {
+  for (int kind = 0; kind < 2; ++kind) {
+    SyntheticScorer scorer;
+    EuclideanMetric euclid;
+    HandCodedDescriptors hand(2);
+    MeanStreamDescriptors means(2, 10);
+    DescriptorSource& source = kind ? static_cast<DescriptorSource&>(means) : hand;
+    QdLoop loop(synthetic_config(), scorer, source, euclid);
+    for (int i = 0; i < 30; ++i) EXPECT_FALSE(loop.step().encoder_updated);
+    EXPECT_GT(loop.archive().size(), 20u);
+    EXPECT_EQ(loop.archive().dimension(), 2);
+  }
+}
+
+TEST(QdLoopTest, OneSeedGivesTheSameArchiveWhateverTheThreadCount) {
+  std::vector<RowMatrix> archives;
+  for (int threads : {1, 2}) {
+    SyntheticScorer scorer;
+    scorer.use_fitness = false;
+    EuclideanMetric euclid;
+    AutoEncoderConfig ae;
+    ae.shape = {2, 10, 6, 3, 8, 2};
+    ae.max_epochs = 5;
+    ae.threads = threads;
+    Rng init(3);
+    LearnedDescriptors source(std::make_unique<ConvAutoEncoder>(ae, init));
+    QdLoop loop(synthetic_config(), scorer, source, euclid);
+    for (int i = 0; i < 35; ++i) loop.step();
+    archives.push_back(loop.archive().descriptors());
+  }
+  ASSERT_EQ(archives[0].rows(), archives[1].rows());
+  EXPECT_EQ(
+      std::memcmp(archives[0].data(), archives[1].data(), archives[0].size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace ruda
