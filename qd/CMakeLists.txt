@@ -7,6 +7,7 @@ add_library(ruda_qd STATIC
   metric.cc
   pca_encoder.cc
   qd_loop.cc
+  relevance.cc
   variation.cc
 )
 target_include_directories(ruda_qd PUBLIC ${CMAKE_SOURCE_DIR})

@@ -27,8 +27,8 @@ struct AutoEncoderConfig {
   double beta2 = 0.999;
   double adam_epsilon = 1e-8;
   int batch_size = 128;
-  int max_epochs = 100;
-  int patience = 5;
+  int max_epochs = 50;
+  int patience = 3;
   double validation_share = 0.25;
   int split_above = 500;  // rows needed before a validation split is drawn
   int lanes = 8;          // fixed parallel slices of a mini-batch

@@ -138,6 +138,7 @@ IterationStats QdLoop::step() {
     const double old_scale = initial_threshold(archive_.descriptors(), config_.size_control.target);
     stats.training = source_.learn(elite_pointers(), rng_);
     stats.encoder_updated = true;
+    if (buffer_) buffer_->redescribe(source_);
     RowMatrix descriptors = source_.describe(elite_pointers());
     // keep the density size control has found, in the new descriptors' scale
     const double new_scale = initial_threshold(descriptors, config_.size_control.target);
@@ -156,6 +157,17 @@ IterationStats QdLoop::step() {
     stats.refilled = true;
   }
   stats.archive_seconds += since(ta);
+
+  // RUDA: the elites the task solver used become relevant
+  if (solver_ && iteration_ > 0 && iteration_ % task_period_ == 0 && !archive_.empty()) {
+    ta = Clock::now();
+    const std::vector<std::size_t> used = solver_->solve(archive_, rng_);
+    for (std::size_t slot : used) {
+      buffer_->push(archive_.elite(slot), archive_.descriptors().row(slot).transpose());
+    }
+    stats.relevant = static_cast<int>(used.size());
+    stats.archive_seconds += since(ta);
+  }
 
   // statistics
   stats.archive_size = archive_.size();

@@ -2,6 +2,7 @@
 //
 //   select -> mutate -> evaluate (Scorer) -> describe -> add -> encoder update when due
 //          -> container size control (threshold step, periodic refill)
+//          -> (RUDA) task solver into the relevance buffer when due
 //
 // Iteration 0 evaluates `initial_batches` batches of random genomes; a learned descriptor
 // source learns from them first (its update at iteration 0), and l starts from the bounding-box
@@ -18,8 +19,10 @@
 #include "qd/archive.h"
 #include "qd/container_size_control.h"
 #include "qd/descriptor_source.h"
+#include "qd/relevance.h"
 #include "qd/rng.h"
 #include "qd/scorer.h"
+#include "qd/task_solver.h"
 #include "qd/variation.h"
 
 namespace ruda {
@@ -44,6 +47,7 @@ struct IterationStats {
   double offspring_novelty_mean = 0, offspring_novelty_max = 0;  // before insertion
   double fitness_mean = kNoFitness, fitness_max = kNoFitness;    // over the archive
   bool encoder_updated = false, refilled = false;
+  int relevant = -1;        // individuals the task solver pushed to the buffer (-1: not run)
   TrainingReport training;  // when encoder_updated
   double seconds = 0;       // the whole iteration
   double evaluation_seconds = 0, archive_seconds = 0, encoder_seconds = 0;
@@ -66,8 +70,32 @@ class QdLoop {
   long evaluations() const { return evaluations_; }
   long invalid_evaluations() const { return invalid_; }
 
-  // replaces the metric (RUDA's relevance metric); takes effect at the next insertion
+  // replaces the metric; takes effect at the next insertion
   void set_metric(const Metric& metric) { archive_.set_metric(&metric); }
+
+  // RUDA: every `period` iterations (10, 20, ...) the solver's elites enter the buffer, whose
+  // descriptors are recomputed after every encoder update; the archive's metric should be a
+  // RelevanceMetric over the same buffer. solver and buffer must outlive the loop
+  void use_relevance(const TaskSolver& solver, RelevanceBuffer& buffer, int period) {
+    solver_ = &solver;
+    buffer_ = &buffer;
+    task_period_ = period;
+  }
+  bool uses_relevance() const { return solver_ != nullptr; }
+
+  // for checkpoints: the loop's own counters, restored as they were
+  struct Counters {
+    int iteration = 0;
+    long evaluations = 0, invalid = 0;
+    std::int64_t next_id = 0;
+  };
+  Counters counters() const { return {iteration_, evaluations_, invalid_, next_id_}; }
+  void restore(const Counters& c) {
+    iteration_ = c.iteration;
+    evaluations_ = c.evaluations;
+    invalid_ = c.invalid;
+    next_id_ = c.next_id;
+  }
 
   // describes every elite anew and refills the archive with them
   void redescribe_and_refill();
@@ -87,6 +115,9 @@ class QdLoop {
   int iteration_ = 0;
   long evaluations_ = 0, invalid_ = 0;
   std::int64_t next_id_ = 0;
+  const TaskSolver* solver_ = nullptr;
+  RelevanceBuffer* buffer_ = nullptr;
+  int task_period_ = 10;
 };
 
 }  // namespace ruda

@@ -1,6 +1,9 @@
 # tasks/ binds the simulation (engine/) to the QD code (qd/)
 add_library(ruda_tasks STATIC
+  downstream_task.cc
   hexapod_scorer.cc
+  qd_tasks.cc
+  qd_benchmark.cc
 )
 target_include_directories(ruda_tasks PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda_tasks PUBLIC ruda_engine ruda_qd)

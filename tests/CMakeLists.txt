@@ -23,6 +23,7 @@ add_executable(qd_tests
   qd/nn_layers_test.cc
   qd/pca_encoder_test.cc
   qd/qd_loop_test.cc
+  qd/relevance_test.cc
   qd/variation_test.cc
 )
 target_include_directories(qd_tests PRIVATE ${CMAKE_SOURCE_DIR})

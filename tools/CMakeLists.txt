@@ -7,6 +7,6 @@ add_executable(ruda
   progress.cc
 )
 target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(ruda PRIVATE ruda_engine CLI11::CLI11)
+target_link_libraries(ruda PRIVATE ruda_tasks CLI11::CLI11)
 # the binary sits in build/, next to models/ one level up in the source tree
 set_target_properties(ruda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

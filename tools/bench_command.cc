@@ -9,6 +9,7 @@
 #include "engine/convergence.h"
 #include "engine/mujoco_model.h"
 #include "engine/throughput.h"
+#include "tasks/qd_benchmark.h"
 #include "tools/commands.h"
 #include "tools/progress.h"
 
@@ -23,6 +24,8 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   bool convergence = false;
   bool testspeed = false;
+  bool qd = false;
+  int archive_size = 5000;
   int controllers = 200;
   std::vector<double> timesteps = {0.001, 0.002, 0.004, 0.005, 0.01};
   double reference = 0.0005;
@@ -140,6 +143,49 @@ int run_convergence(const BenchOptions& o, const mjModel* m) {
   return 0;
 }
 
+int run_qd(const BenchOptions& o, const mjModel* m) {
+  Progress progress("qd bench", 100, "%");
+  QdBenchmarkReport r = run_qd_benchmark(m, o.threads, o.archive_size, o.seed,
+                                         [&](double f) { progress.update(100 * f); });
+  if (o.json) {
+    std::cout << nlohmann::json{{"archive_size", r.archive_size},
+                                {"offspring", r.offspring},
+                                {"threads", r.threads},
+                                {"evals_per_s", r.evals_per_s},
+                                {"insert_batch_s", r.insert_batch_s},
+                                {"refill_s", r.refill_s},
+                                {"first_training_s", r.first_training_s},
+                                {"first_training_epochs", r.first_training_epochs},
+                                {"update_training_s", r.update_training_s},
+                                {"update_training_epochs", r.update_training_epochs},
+                                {"iterations", r.iterations},
+                                {"encoder_updates", r.encoder_updates},
+                                {"projected_run_s", r.projected_run_s},
+                                {"simulation_share", r.simulation_share},
+                                {"archive_share", r.archive_share},
+                                {"encoder_share", r.encoder_share}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::printf("archive of %d elites, %d threads, simulation %.1f evaluations/s\n", r.archive_size,
+              r.threads, r.evals_per_s);
+  std::printf("insert %d offspring (describe + add)   %8.4f s  (median of 5)\n", r.offspring,
+              r.insert_batch_s);
+  std::printf("refill all %d elites                   %8.4f s  (median of 5)\n", r.archive_size,
+              r.refill_s);
+  std::printf("auto-encoder, first training           %8.2f s  (%d epochs)\n", r.first_training_s,
+              r.first_training_epochs);
+  std::printf("auto-encoder, later update + re-encode %8.2f s  (%d epochs)\n", r.update_training_s,
+              r.update_training_epochs);
+  std::printf(
+      "projected %d-iteration run: %.0f s; simulation %.1f %%, archive %.1f %%, encoder "
+      "%.1f %% (%d updates)\n",
+      r.iterations, r.projected_run_s, 100 * r.simulation_share, 100 * r.archive_share,
+      100 * r.encoder_share, r.encoder_updates);
+  return 0;
+}
+
 }  // namespace
 
 CommandAction add_bench_command(CLI::App& app) {
@@ -155,6 +201,11 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_option("--seed", o->seed, "seed of the random controllers")->capture_default_str();
   sub->add_flag("--testspeed", o->testspeed,
                 "also run mujoco-testspeed (libmujoco-samples) on the model in every round");
+  sub->add_flag("--qd", o->qd,
+                "measure archive insertion, refill and auto-encoder training at --archive-size");
+  sub->add_option("--archive-size", o->archive_size, "elites in the --qd benchmark's archive")
+      ->check(CLI::Range(100, 100000))
+      ->capture_default_str();
   sub->add_flag("--convergence", o->convergence,
                 "run the timestep convergence study instead of the throughput benchmark");
   sub->add_option("--controllers", o->controllers, "random controllers in the study")
@@ -169,6 +220,7 @@ CommandAction add_bench_command(CLI::App& app) {
       ->capture_default_str();
   return [o] {
     ModelPtr m = load_model(o->model);
+    if (o->qd) return run_qd(*o, m.get());
     return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());
   };
 }

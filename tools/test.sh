@@ -12,7 +12,9 @@ echo "== tests (Release)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRUDA_SANITIZE=address,undefined >/dev/null
+# -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DRUDA_SANITIZE=address,undefined >/dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
@@ -21,6 +23,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print
 # tells TSan about OpenMP's synchronisation
 echo "== threaded tests (ThreadSanitizer, clang + libomp + Archer)"
 CC=clang CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DRUDA_SANITIZE=thread >/dev/null
 cmake --build build-tsan -j"$jobs" --target engine_tests qd_tests tasks_tests
 archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | head -n 1)

@@ -1,0 +1,125 @@
+#include "tasks/qd_benchmark.h"
+
+#include <chrono>
+#include <limits>
+
+#include "engine/batch_evaluator.h"
+#include "engine/random_genomes.h"
+#include "engine/throughput.h"
+#include "qd/archive.h"
+#include "qd/container_size_control.h"
+#include "qd/conv_autoencoder.h"
+#include "qd/descriptor_source.h"
+#include "tasks/hexapod_scorer.h"
+
+namespace ruda {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<const Individual*> pointers(const std::vector<Individual>& v, std::size_t begin,
+                                        std::size_t end) {
+  std::vector<const Individual*> out;
+  for (std::size_t i = begin; i < end; ++i) out.push_back(&v[i]);
+  return out;
+}
+
+}  // namespace
+
+QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_size,
+                                   std::uint64_t seed,
+                                   const std::function<void(double)>& progress) {
+  QdBenchmarkReport rep;
+  rep.archive_size = archive_size;
+  auto report_progress = [&](double f) {
+    if (progress) progress(f);
+  };
+
+  // observations of real controllers
+  BatchEvaluator evaluator(m, threads);
+  rep.threads = evaluator.concurrency();
+  const std::size_t total = archive_size + rep.offspring;
+  std::vector<Individual> individuals;
+  auto t0 = Clock::now();
+  for (std::size_t done = 0; done < total;) {
+    const std::size_t n = std::min<std::size_t>(512, total - done);
+    std::vector<Genome> genomes;
+    for (std::size_t i = 0; i < n; ++i) genomes.push_back(random_genome(seed, done + i));
+    for (const auto& r : evaluator.evaluate(genomes)) {
+      individuals.push_back(individual_from_result(r, {}, {}));
+      individuals.back().genome = genomes[r.index];
+    }
+    done += n;
+    report_progress(0.5 * done / total);
+  }
+  rep.evals_per_s = total / since(t0);
+
+  // the encoder: a first training from scratch, then an update with weights carried over
+  AutoEncoderConfig ae;
+  ae.threads = threads;
+  Rng rng(seed);
+  LearnedDescriptors source(std::make_unique<ConvAutoEncoder>(ae, rng));
+  const auto elites = pointers(individuals, 0, archive_size);
+  TrainingReport first = source.learn(elites, rng);
+  rep.first_training_s = first.seconds;
+  rep.first_training_epochs = first.epochs;
+  report_progress(0.7);
+  t0 = Clock::now();
+  TrainingReport update = source.learn(elites, rng);
+  RowMatrix descriptors = source.describe(elites);
+  rep.update_training_s = since(t0);
+  rep.update_training_epochs = update.epochs;
+  report_progress(0.9);
+
+  // an archive of N elites (threshold 0 adds them all); insertion at the median distance between
+  // nearest elites, so offspring take every branch of the add rule; the refill at threshold 0,
+  // which keeps all N and makes every re-insertion a full distance pass: an upper bound
+  EuclideanMetric euclid;
+  Archive full({0.1, 15}, &euclid, 0.0);
+  for (int i = 0; i < archive_size; ++i) full.add(individuals[i], descriptors.row(i).transpose());
+  std::vector<double> nearest;
+  for (int i = 0; i < archive_size; i += 10) {
+    Eigen::VectorXd d;
+    euclidean_distances(descriptors.row(i).transpose(), full.descriptors(), d);
+    d[i] = std::numeric_limits<double>::infinity();
+    nearest.push_back(d.minCoeff());
+  }
+  const double insert_threshold = median(nearest);
+  const auto offspring = pointers(individuals, archive_size, total);
+  std::vector<double> insert_times, refill_times;
+  for (int rep_i = 0; rep_i < 5; ++rep_i) {
+    Archive a = full;
+    a.set_threshold(insert_threshold);
+    auto ti = Clock::now();
+    RowMatrix d = source.describe(offspring);
+    for (int i = 0; i < rep.offspring; ++i) {
+      a.add(*offspring[i], d.row(i).transpose());
+    }
+    insert_times.push_back(since(ti));
+    Archive b = full;
+    auto tr = Clock::now();
+    b.refill(b.descriptors());
+    refill_times.push_back(since(tr));
+  }
+  rep.insert_batch_s = median(insert_times);
+  rep.refill_s = median(refill_times);
+
+  // projection: per iteration, simulation + insertion + a refill every 10 iterations; the
+  // encoder's updates at 0, 10, 30, ...
+  for (int it = 0; it < rep.iterations; ++it) rep.encoder_updates += encoder_update_due(it);
+  const double sim = rep.iterations * rep.offspring / rep.evals_per_s;
+  const double archive = rep.iterations * (rep.insert_batch_s + rep.refill_s / 10);
+  const double encoder = rep.encoder_updates * rep.update_training_s;
+  rep.projected_run_s = sim + archive + encoder;
+  rep.simulation_share = sim / rep.projected_run_s;
+  rep.archive_share = archive / rep.projected_run_s;
+  rep.encoder_share = encoder / rep.projected_run_s;
+  report_progress(1.0);
+  return rep;
+}
+
+}  // namespace ruda
