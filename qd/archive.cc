@@ -26,6 +26,15 @@ Archive::Archive(ArchiveConfig config, const Metric* metric, double threshold)
 
 void Archive::clear() { elites_.clear(); }
 
+void Archive::restore(std::vector<Individual> elites, RowMatrix descriptors) {
+  if (static_cast<Eigen::Index>(elites.size()) != descriptors.rows()) {
+    throw std::invalid_argument("restore needs one descriptor per elite");
+  }
+  elites_ = std::move(elites);
+  descriptors_ = std::move(descriptors);
+  if (descriptors_.rows() == 0) descriptors_.resize(0, 0);
+}
+
 void Archive::append(Individual&& ind, const Eigen::VectorXd& descriptor) {
   if (elites_.empty()) {
     descriptors_.resize(std::max<Eigen::Index>(descriptors_.rows(), 64), descriptor.size());

@@ -62,6 +62,10 @@ class Archive {
 
   void clear();
 
+  // replaces the contents as they were saved (checkpoints): elites and their descriptors, one
+  // row per elite in slot order
+  void restore(std::vector<Individual> elites, RowMatrix descriptors);
+
  private:
   void append(Individual&& ind, const Eigen::VectorXd& descriptor);
   double mean_of_k_smallest(Eigen::VectorXd& distances, std::ptrdiff_t exclude) const;

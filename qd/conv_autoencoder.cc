@@ -36,6 +36,19 @@ ConvAutoEncoder::ConvAutoEncoder(AutoEncoderConfig config, Rng& rng)
   lane_grads_.assign(config.lanes, Eigen::VectorXf::Zero(params_.size()));
 }
 
+void ConvAutoEncoder::set_state(State s) {
+  const auto n = params_.size();
+  if (s.params.size() != n || s.adam_m.size() != n || s.adam_v.size() != n ||
+      (s.scaling.fitted() && s.scaling.mean.size() != input_dimension())) {
+    throw std::invalid_argument("auto-encoder state does not match the network's shape");
+  }
+  params_ = std::move(s.params);
+  adam_m_ = std::move(s.adam_m);
+  adam_v_ = std::move(s.adam_v);
+  adam_t_ = s.adam_t;
+  scaling_ = std::move(s.scaling);
+}
+
 ConvAutoEncoder::Mat ConvAutoEncoder::columns(const RowMatrix& scaled,
                                               const std::vector<Eigen::Index>& rows,
                                               std::size_t begin, std::size_t end) const {

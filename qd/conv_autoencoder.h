@@ -47,6 +47,16 @@ class ConvAutoEncoder : public Encoder {
   double reconstruction_loss(const RowMatrix& observations) const override;
 
   std::size_t parameter_count() const { return params_.size(); }
+
+  // everything training changes: weights, Adam's moments and step, the feature scaling
+  struct State {
+    Eigen::VectorXf params, adam_m, adam_v;
+    long adam_t = 0;
+    FeatureScaling scaling;
+  };
+  State state() const { return {params_, adam_m_, adam_v_, adam_t_, scaling_}; }
+  // throws std::invalid_argument when the sizes do not match this network
+  void set_state(State s);
   const AutoEncoderConfig& config() const { return config_; }
 
  private:

@@ -37,6 +37,8 @@ class LearnedDescriptors : public DescriptorSource {
   bool learns() const override { return true; }
   TrainingReport learn(const std::vector<const Individual*>& individuals, Rng& rng) override;
   bool ready() const override { return trained_; }
+  // for checkpoints: a restored encoder is as trained as the one saved
+  void set_ready(bool trained) { trained_ = trained; }
   const Encoder& encoder() const { return *encoder_; }
   Encoder& encoder() { return *encoder_; }
 

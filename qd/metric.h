@@ -17,6 +17,10 @@ class Metric {
   virtual void distances_from(const Eigen::Ref<const Eigen::VectorXd>& from,
                               const Eigen::Ref<const RowMatrix>& points,
                               Eigen::VectorXd& out) const = 0;
+
+  // how much the metric stretches Euclidean distances seen from point (1 for Euclidean); the
+  // loop rescales the threshold by its mean over the archive when the metric changes
+  virtual double stretch(const Eigen::Ref<const Eigen::VectorXd>&) const { return 1.0; }
 };
 
 // the Euclidean norm of the difference

@@ -104,6 +104,14 @@ void QdLoop::insert(std::vector<Individual> individuals, IterationStats& stats) 
   stats.offspring_novelty_max = nov_max;
 }
 
+double QdLoop::mean_stretch() const {
+  double sum = 0;
+  for (Eigen::Index i = 0; i < archive_.descriptors().rows(); ++i) {
+    sum += archive_.metric().stretch(archive_.descriptors().row(i).transpose());
+  }
+  return archive_.empty() ? 1.0 : sum / static_cast<double>(archive_.size());
+}
+
 void QdLoop::redescribe_and_refill() {
   if (archive_.empty()) return;
   archive_.refill(source_.describe(elite_pointers()));
@@ -162,9 +170,12 @@ IterationStats QdLoop::step() {
   if (solver_ && iteration_ > 0 && iteration_ % task_period_ == 0 && !archive_.empty()) {
     ta = Clock::now();
     const std::vector<std::size_t> used = solver_->solve(archive_, rng_);
+    const double before = mean_stretch();
     for (std::size_t slot : used) {
       buffer_->push(archive_.elite(slot), archive_.descriptors().row(slot).transpose());
     }
+    // the metric's scale moved with the buffer: keep the density size control has found
+    archive_.set_threshold(archive_.threshold() * mean_stretch() / before);
     stats.relevant = static_cast<int>(used.size());
     stats.archive_seconds += since(ta);
   }

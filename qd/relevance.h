@@ -56,6 +56,9 @@ class RelevanceMetric : public Metric {
   void distances_from(const Eigen::Ref<const Eigen::VectorXd>& from,
                       const Eigen::Ref<const RowMatrix>& points,
                       Eigen::VectorXd& out) const override;
+  double stretch(const Eigen::Ref<const Eigen::VectorXd>& point) const override {
+    return relevance(point);
+  }
 
  private:
   const RelevanceBuffer& buffer_;

@@ -1,5 +1,11 @@
 # tasks/ binds the simulation (engine/) to the QD code (qd/)
 add_library(ruda_tasks STATIC
+  atomic_file.cc
+  checkpoint.cc
+  experiment.cc
+  npy.cc
+  run_config.cc
+  run_folder.cc
   downstream_task.cc
   hexapod_scorer.cc
   qd_tasks.cc

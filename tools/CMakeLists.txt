@@ -1,10 +1,10 @@
 add_executable(ruda
   main.cc
-  atomic_file.cc
   command_options.cc
   bench_command.cc
   eval_command.cc
   progress.cc
+  run_command.cc
 )
 target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda PRIVATE ruda_tasks CLI11::CLI11)

@@ -11,6 +11,7 @@ using CommandAction = std::function<int()>;
 
 CommandAction add_eval_command(CLI::App& app);
 CommandAction add_bench_command(CLI::App& app);
+CommandAction add_run_command(CLI::App& app);
 
 }  // namespace ruda
 

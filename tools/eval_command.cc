@@ -11,7 +11,7 @@
 #include "engine/genome_file.h"
 #include "engine/random_genomes.h"
 #include "engine/result_json.h"
-#include "tools/atomic_file.h"
+#include "tasks/atomic_file.h"
 #include "tools/commands.h"
 #include "tools/progress.h"
 

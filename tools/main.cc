@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   auto add = [&](ruda::CommandAction action) { actions[app.get_subcommands({}).back()] = action; };
   add(ruda::add_eval_command(app));
   add(ruda::add_bench_command(app));
+  add(ruda::add_run_command(app));
 
   try {
     app.parse(argc, argv);

@@ -1,4 +1,4 @@
-#include "tools/atomic_file.h"
+#include "tasks/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

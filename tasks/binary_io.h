@@ -1,0 +1,106 @@
+// Little binary encoding for checkpoints: fixed-width little-endian values, length-prefixed
+// arrays, and a reader that refuses to read past the end.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "qd/types.h"
+
+namespace ruda {
+
+class BinaryWriter {
+ public:
+  template <typename T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <typename T>
+  void array(const T* data, std::size_t n) {
+    value<std::uint64_t>(n);
+    bytes_.append(reinterpret_cast<const char*>(data), n * sizeof(T));
+  }
+  template <typename T>
+  void vector(const std::vector<T>& v) {
+    array(v.data(), v.size());
+  }
+  void text(const std::string& s) { array(s.data(), s.size()); }
+  template <typename M>
+  void matrix(const M& m) {
+    value<std::int64_t>(m.rows());
+    value<std::int64_t>(m.cols());
+    bytes_.append(reinterpret_cast<const char*>(m.data()), m.size() * sizeof(typename M::Scalar));
+  }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class BinaryReader {
+ public:
+  BinaryReader(const std::string& bytes, std::string source)
+      : bytes_(bytes), source_(std::move(source)) {}
+
+  template <typename T>
+  T value() {
+    T v;
+    take(&v, sizeof v);
+    return v;
+  }
+  template <typename T>
+  std::vector<T> vector() {
+    const auto n = value<std::uint64_t>();
+    if (n > (bytes_.size() - pos_) / sizeof(T)) fail("an array longer than the file");
+    std::vector<T> v(n);
+    take(v.data(), n * sizeof(T));
+    return v;
+  }
+  std::string text() {
+    auto v = vector<char>();
+    return {v.begin(), v.end()};
+  }
+  template <typename M>
+  M matrix() {
+    const auto rows = value<std::int64_t>(), cols = value<std::int64_t>();
+    if (rows < 0 || cols < 0 ||
+        (cols > 0 && static_cast<std::uint64_t>(rows) >
+                         (bytes_.size() - pos_) / sizeof(typename M::Scalar) / cols)) {
+      fail("a matrix larger than the file");
+    }
+    M m(rows, cols);
+    take(m.data(), m.size() * sizeof(typename M::Scalar));
+    return m;
+  }
+  std::size_t position() const { return pos_; }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(source_ + ": corrupt checkpoint (" + what + ")");
+  }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (n > bytes_.size() - pos_) fail("truncated");
+    std::memcpy(out, bytes_.data() + pos_, n);
+    pos_ += n;
+  }
+  const std::string& bytes_;
+  std::string source_;
+  std::size_t pos_ = 0;
+};
+
+// FNV-1a, 64 bits: detects truncated or damaged checkpoints
+inline std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace ruda

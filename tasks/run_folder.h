@@ -1,0 +1,32 @@
+// What a run writes to its folder, for numpy and pandas.
+//
+//   config.json      every parameter, resolved
+//   progress.csv     one row per iteration (PROGRESS_COLUMNS)
+//   checkpoint.bin   the latest checkpoint (checkpoint.h)
+//   summary.json     the final figures (scores, sizes, counts, throughput, versions)
+//   archive/         the final archive: one .npy per field, index.json describing them, and
+//                    archive.csv with the scalar columns
+// Every file but progress.csv is written atomically (temporary file, then rename); progress.csv
+// is appended one whole line per write and cut back to the checkpoint's length on resume.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "qd/archive.h"
+#include "qd/relevance.h"
+
+namespace ruda {
+
+// the header line of progress.csv (with its newline)
+const std::string& progress_header();
+
+// writes archive/ under dir: genomes, descriptors, fitness, poses, duty factor, body
+// orientation, observations, ids, buffer membership, the buffer's descriptors
+void write_archive_folder(const std::string& dir, const Archive& archive,
+                          const RelevanceBuffer* buffer);
+
+// writes text to dir/name atomically
+void write_run_file(const std::string& dir, const std::string& name, const std::string& text);
+
+}  // namespace ruda

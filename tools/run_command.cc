@@ -1,0 +1,197 @@
+// ruda run: one experiment (a task and a variant) into a run folder, resumable.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "tasks/experiment.h"
+#include "tools/commands.h"
+#include "tools/progress.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void request_stop(int) { g_stop.store(true); }
+
+struct RunOptions {
+  std::string task, variant, out, config_file, resume, model;
+  int iterations = 0, threads = 0;
+  std::uint64_t seed = 0;
+  CLI::Option *task_opt, *variant_opt, *iterations_opt, *seed_opt, *threads_opt, *model_opt;
+};
+
+std::string eta(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(seconds);
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  }
+  return buf;
+}
+
+// a progress line on a terminal; a plain line every 30 s in a log
+class RunDisplay {
+ public:
+  void operator()(const RunProgress& p) {
+    const IterationStats& s = *p.stats;
+    const int done = s.iteration + 1;
+    const auto now = std::chrono::steady_clock::now();
+    if (first_iteration_ < 0) {
+      first_iteration_ = s.iteration;
+      start_ = now;
+    }
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? (done - first_iteration_) / elapsed : 0;
+    const double remaining = rate > 0 ? (p.iterations - done) / rate : 0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "iteration %d/%d  archive %zu  %.1f evals/s  task %.4g  container %.4g  ETA %s",
+                  done, p.iterations, s.archive_size, s.evals_per_s, p.task_score,
+                  p.container_score, eta(remaining).c_str());
+    if (tty_) {
+      if (now - last_ < std::chrono::milliseconds(200) && done < p.iterations) return;
+      std::fprintf(stderr, "\r\033[K%s", line);
+    } else {
+      if (now - last_ < std::chrono::seconds(30) && done < p.iterations) return;
+      std::fprintf(stderr, "%s\n", line);
+    }
+    last_ = now;
+    std::fflush(stderr);
+  }
+  ~RunDisplay() {
+    if (tty_) std::fputs("\n", stderr);
+  }
+
+ private:
+  bool tty_ = isatty(STDERR_FILENO);
+  int first_iteration_ = -1;
+  std::chrono::steady_clock::time_point start_, last_{};
+};
+
+// a folder that can take a new run: absent (created) or empty, and writable
+void prepare_folder(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir)) throw std::runtime_error(dir + " exists and is not a folder");
+    if (!fs::is_empty(dir)) {
+      throw std::runtime_error(dir +
+                               " exists and is not empty (resume it with --resume, or "
+                               "choose another --out)");
+    }
+  } else {
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
+  }
+  if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
+}
+
+int run_experiment(const RunOptions& o) {
+  // resolve the configuration and the folder
+  RunConfig config;
+  std::string dir;
+  if (!o.resume.empty()) {
+    dir = o.resume;
+    const std::string saved = (fs::path(dir) / "config.json").string();
+    if (!fs::exists(saved)) throw std::runtime_error(dir + " is not a run folder (no config.json)");
+    read_config_file(saved, config);
+    if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
+    if (fs::exists(fs::path(dir) / "summary.json")) {
+      std::printf("%s: finished already; nothing to do\n", dir.c_str());
+      return 0;
+    }
+  } else {
+    if (!o.config_file.empty()) read_config_file(o.config_file, config);
+    if (*o.task_opt) config.task = o.task;
+    if (*o.variant_opt) config.variant = o.variant;
+    if (*o.iterations_opt) config.iterations = o.iterations;
+    if (*o.seed_opt) config.seed = o.seed;
+    if (*o.model_opt) config.model = o.model;
+    if (config.model.empty()) config.model = default_model_path();
+    config.validate();
+    dir = o.out.empty() ? default_run_folder(config) : o.out;
+  }
+  if (*o.threads_opt) config.threads = o.threads;  // never changes results
+
+  // load (before touching the folder, so a bad model leaves nothing behind)
+  Experiment experiment(config, dir);
+  if (o.resume.empty()) {
+    prepare_folder(dir);
+    experiment.start();
+  } else {
+    experiment.resume();
+  }
+
+  // run, with a final checkpoint on SIGINT / SIGTERM
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  bool finished;
+  {
+    RunDisplay display;
+    finished = experiment.run(std::ref(display), &g_stop);
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (!finished) {
+    std::fprintf(stderr,
+                 "interrupted at iteration %d: checkpoint written; continue with: ruda run "
+                 "--resume %s\n",
+                 experiment.loop().next_iteration(), dir.c_str());
+    return 130;
+  }
+
+  // summary
+  std::printf(
+      "%s on %s: task score %.6g, container score %.6g, archive %zu, %ld evaluations "
+      "(%ld invalid)\n",
+      config.variant.c_str(), config.task.c_str(), experiment.task_score(),
+      experiment.container_score(), experiment.loop().archive().size(),
+      experiment.loop().evaluations(), experiment.loop().invalid_evaluations());
+  std::printf("results in %s\n", dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+CommandAction add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run", "run one experiment (a task and a variant) into a run folder; --resume continues one");
+  o->task_opt =
+      sub->add_option("--task", o->task, "navigation, forward or halfroll (default forward)")
+          ->check(CLI::IsMember({"navigation", "forward", "halfroll"}));
+  o->variant_opt =
+      sub->add_option("--variant", o->variant, "ruda, aurora, rmes, mes or hc (default ruda)")
+          ->check(CLI::IsMember({"ruda", "aurora", "rmes", "mes", "hc"}));
+  o->iterations_opt = sub->add_option("--iterations", o->iterations, "iterations (default 15000)")
+                          ->check(CLI::Range(1, 1000000000));
+  o->seed_opt = sub->add_option("--seed", o->seed, "the run's seed (default 0)");
+  o->threads_opt = sub->add_option("--threads", o->threads, "simulation threads (0: one per core)")
+                       ->check(CLI::Range(0, 1024));
+  o->model_opt = sub->add_option("--model", o->model, "MJCF model (default models/hexapod.xml)");
+  sub->add_option("--out", o->out,
+                  "run folder (default results/TASK-VARIANT-sSEED-DATE); must be new or empty");
+  sub->add_option(
+      "--config", o->config_file,
+      "JSON file overriding any parameter (see config.json in a run folder for every key)");
+  auto* resume = sub->add_option("--resume", o->resume,
+                                 "continue the run in this folder from its last checkpoint");
+  for (CLI::Option* opt :
+       {o->task_opt, o->variant_opt, o->iterations_opt, o->seed_opt, o->model_opt}) {
+    resume->excludes(opt);
+  }
+  resume->excludes(sub->get_option("--out"));
+  resume->excludes(sub->get_option("--config"));
+  return [o] { return run_experiment(*o); };
+}
+
+}  // namespace ruda
