@@ -111,7 +111,11 @@ void Experiment::resume() {
     return;
   }
   CheckpointData d = decode_checkpoint(read_all(ckpt), ckpt.string());
-  if (nlohmann::json::parse(d.config_json) != config_.to_json()) {
+  // every parameter but the thread count, which never changes results, must agree
+  nlohmann::json saved = nlohmann::json::parse(d.config_json), current = config_.to_json();
+  saved.erase("threads");
+  current.erase("threads");
+  if (saved != current) {
     throw std::runtime_error(ckpt.string() + " belongs to another configuration");
   }
   loop_->restore(d.counters);

@@ -32,7 +32,10 @@ gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # tasks: the simulation bound to the QD code
 add_executable(tasks_tests
+  tasks/downstream_task_test.cc
+  tasks/experiment_test.cc
   tasks/hexapod_scorer_test.cc
+  tasks/run_config_test.cc
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
@@ -66,3 +69,23 @@ add_test(NAME cli.eval_out_unwritable_folder
          COMMAND ${RUDA_BIN} eval --random 1 --out /no/such/folder/out.json)
 set_tests_properties(cli.eval_out_unwritable_folder PROPERTIES
                      PASS_REGULAR_EXPRESSION "ruda: error: cannot write /no/such/folder/out.json")
+
+# ruda run: configuration errors, folders, and a real SIGKILL followed by --resume
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_config.json "{\"iterations\": 10, \"colour\": \"red\"}")
+add_test(NAME cli.run_config_unknown_key
+         COMMAND ${RUDA_BIN} run --config ${CMAKE_CURRENT_BINARY_DIR}/bad_config.json
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/never-written)
+set_tests_properties(cli.run_config_unknown_key PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: .*bad_config.json: unknown key 'colour'")
+add_test(NAME cli.run_refuses_a_non_empty_folder
+         COMMAND ${RUDA_BIN} run --iterations 1 --out ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(cli.run_refuses_a_non_empty_folder PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: .*models exists and is not empty")
+add_test(NAME cli.run_resume_needs_a_run_folder COMMAND ${RUDA_BIN} run --resume ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(cli.run_resume_needs_a_run_folder PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: .*is not a run folder")
+add_test(NAME cli.run_unknown_variant COMMAND ${RUDA_BIN} run --variant nope)
+set_tests_properties(cli.run_unknown_variant PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.run_killed_and_resumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN})
+set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 600)
