@@ -91,7 +91,8 @@ void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* in)
 }
 
 EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
-                             std::span<const double> genome, std::int64_t index) {
+                             std::span<const double> genome, std::int64_t index,
+                             EpisodeStart start_from) {
   EvaluationResult r;
   r.index = index;
   if (!genome_is_valid(genome, &r.reason)) {
@@ -102,7 +103,7 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
   FlushSubnormals float_mode;
   try {
     // a full reset (warm-start included) makes the episode independent of d's past
-    mj_resetData(m, d);
+    if (start_from == EpisodeStart::kReset) mj_resetData(m, d);
     mj_forward(m, d);
     const Pose start = torso_pose(h, d);
     double start_quat[4];

@@ -34,11 +34,17 @@ struct EpisodePlan {
 // checks that the timestep divides the control and record periods; throws MujocoError if not
 EpisodePlan make_episode_plan(const mjModel* m);
 
-// runs the genome's controller for one episode on d (reset first, so d's history does not
-// matter) and returns what it recorded, tagged with index. never throws: trouble becomes a
-// status with a reason. safe from many threads at once, each with its own d
+// how an episode begins: from the model's initial state (every evaluation), or from wherever
+// d's last episode left the robot (re-simulating a sequence of actions, as navigation does)
+enum class EpisodeStart { kReset, kContinue };
+
+// runs the genome's controller for one episode on d (reset first by default, so d's history
+// does not matter) and returns what it recorded, tagged with index; poses "in the initial frame"
+// are relative to the episode's own start. never throws: trouble becomes a status with a
+// reason. safe from many threads at once, each with its own d
 EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
-                             std::span<const double> genome, std::int64_t index);
+                             std::span<const double> genome, std::int64_t index,
+                             EpisodeStart start = EpisodeStart::kReset);
 
 // the controller's inputs read from d's joint state (see controller.h for the scaling)
 void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* inputs24);

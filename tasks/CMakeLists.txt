@@ -8,6 +8,7 @@ add_library(ruda_tasks STATIC
   run_folder.cc
   downstream_task.cc
   hexapod_scorer.cc
+  navigation_resimulation.cc
   qd_tasks.cc
   qd_benchmark.cc
 )

@@ -14,6 +14,7 @@
 #include "qd/conv_autoencoder.h"
 #include "tasks/atomic_file.h"
 #include "tasks/checkpoint.h"
+#include "tasks/navigation_resimulation.h"
 #include "tasks/run_folder.h"
 
 namespace ruda {
@@ -238,6 +239,16 @@ void Experiment::finish() {
       {"ruda_version", RUDA_VERSION},
       {"mujoco_version", mujoco_version()},
   };
+  if (config_.navigation_resimulate && config_.task_kind() == TaskKind::kNavigation) {
+    const auto& nav = static_cast<const NavigationTask&>(*task_);
+    ResimulationReport r = resimulate_navigation(nav, loop_->archive(), model_.get());
+    summary["task_score_resimulated"] = r.task_score;
+    summary["resimulated_actions"] = r.actions;
+    summary["resimulated_goals_reached"] = r.reached;
+    summary["resimulated_invalid_actions"] = r.invalid_actions;
+    summary["navigation_prediction_error_mean_m"] = r.prediction_error_mean;
+    summary["navigation_prediction_error_max_m"] = r.prediction_error_max;
+  }
   write_run_file(dir_, "summary.json", summary.dump(2) + "\n");
 }
 

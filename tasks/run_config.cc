@@ -88,6 +88,16 @@ Field text(const char* name, std::string RunConfig::*member,
           [=](const RunConfig& c) { return json(c.*member); }};
 }
 
+Field boolean(const char* name, bool RunConfig::*member) {
+  return {name,
+          [=](RunConfig& c, const json& v, const std::string& src) {
+            if (!v.is_boolean())
+              throw std::invalid_argument(where(src, name) + " must be true or false");
+            c.*member = v.get<bool>();
+          },
+          [=](const RunConfig& c) { return json(c.*member); }};
+}
+
 const std::vector<Field>& fields() {
   constexpr long long kBig = 1'000'000'000;
   static const std::vector<Field> f = {
@@ -115,6 +125,7 @@ const std::vector<Field>& fields() {
       integer("encoder_max_epochs", &RunConfig::encoder_max_epochs, 1, 100000),
       integer("encoder_patience", &RunConfig::encoder_patience, 1, 100000),
       integer("encoder_first_gap", &RunConfig::encoder_first_gap, 1, kBig),
+      boolean("navigation_resimulate", &RunConfig::navigation_resimulate),
       integer("checkpoint_iterations", &RunConfig::checkpoint_iterations, 1, kBig),
       real("checkpoint_minutes", &RunConfig::checkpoint_minutes, 0, 1e6, true),
   };

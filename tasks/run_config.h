@@ -49,6 +49,10 @@ struct RunConfig {
   int encoder_patience = 3;
   int encoder_first_gap = 10;
 
+  // navigation: at the end, also score by re-simulating every action from the robot's real
+  // state, and report how far that and composing stored displacements disagree
+  bool navigation_resimulate = false;
+
   int checkpoint_iterations = 500;  // a checkpoint every N iterations ...
   double checkpoint_minutes = 3;    // ... or every M minutes, whichever comes first
 

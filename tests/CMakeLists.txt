@@ -35,6 +35,7 @@ add_executable(tasks_tests
   tasks/downstream_task_test.cc
   tasks/experiment_test.cc
   tasks/hexapod_scorer_test.cc
+  tasks/navigation_resimulation_test.cc
   tasks/run_config_test.cc
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Sets everything up on a fresh Debian bookworm machine, builds, and runs a first batch of
-# evaluations: 256 random controllers on the hexapod. Prints where the results are.
+# Sets everything up on a fresh Debian bookworm machine, builds, and runs a small real
+# experiment: RUDA on the moving-forward task for 100 iterations (about two minutes on 2 cores).
+# Prints where its results are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 tools/setup.sh
 
 out="results/quickstart-$(date +%Y%m%d-%H%M%S)"
-mkdir -p "$out"
-echo "quickstart: evaluating 256 random controllers on the hexapod"
-build/ruda eval --random 256 --seed 1 --out "$out/eval.json" | tee "$out/summary.json"
-echo "quickstart: results in $out (eval.json: every evaluation; summary.json: the totals)"
+echo "quickstart: RUDA on moving forward, 100 iterations of 128 evaluations"
+build/ruda run --task forward --variant ruda --iterations 100 --seed 1 --out "$out"
+echo "quickstart: results in $out (summary.json, progress.csv, archive/*.npy, archive/archive.csv)"

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "qd/conv_autoencoder.h"
@@ -85,6 +86,48 @@ TEST(QdLoopTest, OneSeedGivesTheSameArchiveWhateverTheThreadCount) {
   ASSERT_EQ(archives[0].rows(), archives[1].rows());
   EXPECT_EQ(
       std::memcmp(archives[0].data(), archives[1].data(), archives[0].size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace ruda
+
+namespace ruda {
+namespace {
+
+// uses the three elites of lowest first descriptor coordinate
+class LowestFirstCoordinate : public TaskSolver {
+ public:
+  std::vector<std::size_t> solve(const Archive& a, Rng&) const override {
+    std::vector<std::size_t> slots(a.size());
+    for (std::size_t i = 0; i < slots.size(); ++i) slots[i] = i;
+    std::sort(slots.begin(), slots.end(),
+              [&](auto x, auto y) { return a.descriptors()(x, 0) < a.descriptors()(y, 0); });
+    slots.resize(std::min<std::size_t>(3, slots.size()));
+    return slots;
+  }
+};
+
+TEST(QdLoopTest, RelevanceFillsTheBufferAndRedescribesItAfterEncoderUpdates) {
+  SyntheticScorer scorer;
+  scorer.use_fitness = false;
+  LearnedDescriptors source(std::make_unique<PcaEncoder>(20, PcaConfig{2, true}));
+  RelevanceBuffer buffer(5);
+  RelevanceMetric metric(buffer, 3);
+  LowestFirstCoordinate solver;
+  QdLoop loop(synthetic_config(), scorer, source, metric);
+  loop.use_relevance(solver, buffer, 10);
+  for (int i = 0; i <= 30; ++i) {
+    IterationStats s = loop.step();
+    EXPECT_EQ(s.relevant, i > 0 && i % 10 == 0 ? 3 : -1) << "iteration " << i;
+  }
+  // 3 pushes of 3 into a buffer of 5; iteration 30 updated the encoder before the solver ran,
+  // and iteration 10's members were redescribed then
+  EXPECT_EQ(buffer.size(), 5u);
+  std::vector<const Individual*> members;
+  for (const auto& m : buffer.members()) members.push_back(&m);
+  RowMatrix fresh = source.describe(members);
+  EXPECT_LT((fresh - buffer.descriptors()).norm(), 1e-9);
+  EXPECT_GT(loop.archive().size(), 10u);
 }
 
 }  // namespace
