@@ -22,6 +22,7 @@ void shuffle(std::vector<Eigen::Index>& v, Rng& rng) {
 
 ConvAutoEncoder::ConvAutoEncoder(AutoEncoderConfig config, Rng& rng)
     : config_(config),
+      encoder_layers_(0),
       net_(nn::make_autoencoder<float>(config.shape, &encoder_layers_)),
       threads_(config.threads > 0 ? config.threads : omp_get_max_threads()) {
   if (config.batch_size < 1 || config.lanes < 1 || config.max_epochs < 1 || config.patience < 1) {

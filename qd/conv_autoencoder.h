@@ -72,8 +72,8 @@ class ConvAutoEncoder : public Encoder {
   double loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows) const;
 
   AutoEncoderConfig config_;
+  std::size_t encoder_layers_;  // set by make_autoencoder: declared before net_, initialised first
   nn::Sequential<float> net_;
-  std::size_t encoder_layers_ = 0;
   Eigen::VectorXf params_, adam_m_, adam_v_;
   long adam_t_ = 0;
   FeatureScaling scaling_;

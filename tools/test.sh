@@ -12,7 +12,8 @@ echo "== tests (Release)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
-# -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers
+# -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers;
+# without -DNDEBUG, so Eigen's and our assertions are checked too
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DRUDA_SANITIZE=address,undefined >/dev/null
 cmake --build build-asan -j"$jobs"

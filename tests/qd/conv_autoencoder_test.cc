@@ -83,3 +83,30 @@ TEST(ConvAutoEncoderTest, EncodingBeforeTrainingIsAnError) {
 
 }  // namespace
 }  // namespace ruda
+
+namespace ruda {
+namespace {
+
+TEST(ConvAutoEncoderTest, EncodesIntoTheLatentCodeTheDecoderReconstructsFrom) {
+  // the latent code carries the two hidden factors: rows that differ only in them get codes
+  // that differ, and the code has the latent's size, not the input's
+  Rng data_rng(8), rng(9);
+  RowMatrix x = structured_rows(200, data_rng);
+  AutoEncoderConfig c = small_config(2);
+  c.max_epochs = 5;
+  ConvAutoEncoder ae(c, rng);
+  ae.train(x, rng);
+  RowMatrix z = ae.encode(x);
+  ASSERT_EQ(z.rows(), 200);
+  ASSERT_EQ(z.cols(), 2);
+  // the code is the encoder's output, not a slice of the (normalised) input
+  FeatureScaling scaling;
+  scaling.fit(x);
+  EXPECT_GT((z - scaling.apply(x).leftCols(2)).norm(), 1e-3);
+  // encoding in one batch or row by row gives codes of the same size and close values
+  RowMatrix one = ae.encode(x.topRows(1));
+  EXPECT_NEAR((one.row(0) - z.row(0)).norm(), 0.0, 1e-5);
+}
+
+}  // namespace
+}  // namespace ruda
