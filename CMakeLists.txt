@@ -10,6 +10,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
+# three builds (Release, ASan+UBSan, TSan) of the same sources: ccache makes the repeated ones
+# cheap (tools/setup.sh installs it)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 # the auto-encoder's matrix products are 2.3x faster with the machine's vector units (AVX2/FMA,
 # measured); the build runs where it is used, and results stay deterministic on a given machine.
 # every target gets the same flags: Eigen's alignment must agree across translation units.

@@ -8,7 +8,7 @@ PACKAGES=(
   cmake g++ make
   libmujoco-dev libmujoco-samples libqhull-dev libopengl-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libconcurrentqueue-dev libcli11-dev
-  clang libomp-dev libclang-rt-dev clang-format
+  clang libomp-dev libclang-rt-dev clang-format ccache
 )
 
 missing=()
