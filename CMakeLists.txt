@@ -43,8 +43,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_path(CONCURRENTQUEUE_INCLUDE_DIR concurrentqueue/blockingconcurrentqueue.h REQUIRED)
 
-# the source tree, so the binary finds models/ when run from anywhere in a build
-add_compile_definitions(RUDA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUDA_VERSION="${PROJECT_VERSION}")
+add_compile_definitions(RUDA_VERSION="${PROJECT_VERSION}")
+# the source tree, so the binary finds models/ from anywhere; defined only where it is used, so
+# that other objects do not depend on the checkout's path (ccache shares them between clones)
+set(RUDA_SOURCE_DIR_DEFINITION RUDA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(engine)
 add_subdirectory(qd)

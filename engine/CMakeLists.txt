@@ -14,3 +14,4 @@ add_library(ruda_engine STATIC
 )
 target_include_directories(ruda_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CONCURRENTQUEUE_INCLUDE_DIR})
 target_link_libraries(ruda_engine PUBLIC mujoco::mujoco OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+set_source_files_properties(mujoco_model.cc PROPERTIES COMPILE_DEFINITIONS "${RUDA_SOURCE_DIR_DEFINITION}")

@@ -2,6 +2,8 @@
 # Installs the Debian packages ruda needs (skipped when all are present) and builds into build/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache: paths relative to the checkout, so clones in other folders share cached objects
+export CCACHE_BASEDIR="$PWD"
 
 # what each package is for is in README.md ("Dependencies")
 PACKAGES=(

@@ -4,6 +4,8 @@
 # training, QD loop) under ThreadSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache: paths relative to the checkout, so clones in other folders share cached objects
+export CCACHE_BASEDIR="$PWD"
 jobs=$(nproc)
 start=$SECONDS
 stage() { echo "== $1 ($((SECONDS - start)) s so far)"; }

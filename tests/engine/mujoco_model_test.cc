@@ -13,7 +13,7 @@ namespace ruda {
 namespace {
 
 std::string read_hexapod_xml() {
-  std::ifstream in(std::string(RUDA_SOURCE_DIR) + "/models/hexapod.xml");
+  std::ifstream in(default_model_path());
   return {std::istreambuf_iterator<char>(in), {}};
 }
 

@@ -10,9 +10,10 @@
 
 namespace ruda::testing {
 
-// the hexapod from models/, loaded once per test binary
+// the hexapod from models/ (default_model_path finds it from the build tree), loaded once per
+// test binary
 inline const mjModel* hexapod_model() {
-  static ModelPtr m = load_model(std::string(RUDA_SOURCE_DIR) + "/models/hexapod.xml");
+  static ModelPtr m = load_model(default_model_path());
   return m.get();
 }
 

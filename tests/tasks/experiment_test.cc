@@ -32,7 +32,7 @@ RunConfig small_config(const std::string& task, const std::string& variant) {
   RunConfig c;
   c.task = task;
   c.variant = variant;
-  c.model = std::string(RUDA_SOURCE_DIR) + "/models/hexapod.xml";
+  c.model = default_model_path();
   c.iterations = 12;
   c.batch_size = 16;
   c.initial_batches = 2;
