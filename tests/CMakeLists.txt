@@ -12,8 +12,6 @@ add_executable(engine_tests
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine Eigen3::Eigen GTest::gtest_main)
-# one precompiled header for every suite: gtest, Eigen and nlohmann/json are the heavy parts
-target_precompile_headers(engine_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <nlohmann/json.hpp>)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # QD suites: no physics
@@ -30,7 +28,6 @@ add_executable(qd_tests
 )
 target_include_directories(qd_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(qd_tests PRIVATE ruda_qd GTest::gtest_main)
-target_precompile_headers(qd_tests REUSE_FROM engine_tests)
 gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # tasks: the simulation bound to the QD code
@@ -43,7 +40,6 @@ add_executable(tasks_tests
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
-target_precompile_headers(tasks_tests REUSE_FROM engine_tests)
 gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # the command line: bad input gives a one-line error and a non-zero exit

@@ -10,5 +10,3 @@ target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda PRIVATE ruda_tasks CLI11::CLI11)
 # the binary sits in build/, next to models/ one level up in the source tree
 set_target_properties(ruda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# CLI11 and nlohmann/json are header-only and heavy: parse them once
-target_precompile_headers(ruda PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
