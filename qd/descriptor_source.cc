@@ -5,6 +5,13 @@
 
 namespace ruda {
 
+std::vector<const Individual*> pointers_to(const std::vector<Individual>& individuals) {
+  std::vector<const Individual*> out;
+  out.reserve(individuals.size());
+  for (const auto& i : individuals) out.push_back(&i);
+  return out;
+}
+
 RowMatrix observation_rows(const std::vector<const Individual*>& individuals) {
   if (individuals.empty()) return {};
   const auto d = static_cast<Eigen::Index>(individuals.front()->observation.size());

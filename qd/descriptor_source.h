@@ -25,6 +25,9 @@ class DescriptorSource {
   virtual bool ready() const { return true; }
 };
 
+// pointers to each of individuals, in order (what describe and learn take)
+std::vector<const Individual*> pointers_to(const std::vector<Individual>& individuals);
+
 // the observations of individuals as rows (n x observation size)
 RowMatrix observation_rows(const std::vector<const Individual*>& individuals);
 

@@ -12,13 +12,6 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::vector<const Individual*> pointers(const std::vector<Individual>& v) {
-  std::vector<const Individual*> out;
-  out.reserve(v.size());
-  for (const auto& i : v) out.push_back(&i);
-  return out;
-}
-
 }  // namespace
 
 QdLoop::QdLoop(LoopConfig config, Scorer& scorer, DescriptorSource& source, const Metric& metric)
@@ -29,7 +22,7 @@ QdLoop::QdLoop(LoopConfig config, Scorer& scorer, DescriptorSource& source, cons
       archive_(config.archive, &metric, 0.0) {}
 
 std::vector<const Individual*> QdLoop::elite_pointers() const {
-  return pointers(archive_.elites());
+  return pointers_to(archive_.elites());
 }
 
 std::vector<Genome> QdLoop::offspring() {
@@ -78,7 +71,7 @@ std::vector<Individual> QdLoop::evaluate(const std::vector<Genome>& genomes,
 
 void QdLoop::insert(std::vector<Individual> individuals, IterationStats& stats) {
   if (individuals.empty()) return;
-  RowMatrix descriptors = source_.describe(pointers(individuals));
+  RowMatrix descriptors = source_.describe(pointers_to(individuals));
   if (archive_.empty()) {
     archive_.set_threshold(initial_threshold(descriptors, config_.size_control.target));
   }
@@ -130,7 +123,7 @@ IterationStats QdLoop::step() {
       source_.learns() && encoder_update_due(iteration_, config_.encoder_first_gap);
   if (update_due && !source_.ready() && fresh.size() >= 2) {
     auto te = Clock::now();
-    stats.training = source_.learn(pointers(fresh), rng_);
+    stats.training = source_.learn(pointers_to(fresh), rng_);
     stats.encoder_updated = true;
     stats.encoder_seconds += since(te);
   }

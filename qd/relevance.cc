@@ -23,9 +23,7 @@ void RelevanceBuffer::push(const Individual& individual, const Eigen::VectorXd& 
 
 void RelevanceBuffer::redescribe(const DescriptorSource& source) {
   if (members_.empty()) return;
-  std::vector<const Individual*> ptrs;
-  for (const auto& m : members_) ptrs.push_back(&m);
-  descriptors_ = source.describe(ptrs);
+  descriptors_ = source.describe(pointers_to(members_));
 }
 
 void RelevanceBuffer::restore(std::vector<Individual> members, RowMatrix descriptors,
