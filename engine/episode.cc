@@ -92,7 +92,7 @@ void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* in)
 
 EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
                              std::span<const double> genome, std::int64_t index,
-                             EpisodeStart start_from) {
+                             EpisodeStart start_from, std::vector<double>* qpos_trace) {
   EvaluationResult r;
   r.index = index;
   if (!genome_is_valid(genome, &r.reason)) {
@@ -108,6 +108,10 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
     const Pose start = torso_pose(h, d);
     double start_quat[4];
     mju_copy4(start_quat, d->qpos + h.root_qpos + 3);
+    auto trace = [&] {
+      if (qpos_trace) qpos_trace->insert(qpos_trace->end(), d->qpos, d->qpos + m->nq);
+    };
+    trace();
 
     std::array<long, kLegs> foot_steps{};
     std::array<long, 6> orientation_steps{};
@@ -116,6 +120,7 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
     for (; step < plan.total_steps; ++step) {
       if (step % plan.control_every == 0) apply_controller(plan, genome, d);
       mj_step(m, d);
+      trace();
 
       if (Status s = warning_status(d, &r.reason); s != Status::kValid) {
         r.status = s;

@@ -41,10 +41,12 @@ enum class EpisodeStart { kReset, kContinue };
 // runs the genome's controller for one episode on d (reset first by default, so d's history
 // does not matter) and returns what it recorded, tagged with index; poses "in the initial frame"
 // are relative to the episode's own start. never throws: trouble becomes a status with a
-// reason. safe from many threads at once, each with its own d
+// reason. safe from many threads at once, each with its own d. when qpos_trace is given, the
+// state at the start and after every step is appended to it (nq values per state: replays)
 EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
                              std::span<const double> genome, std::int64_t index,
-                             EpisodeStart start = EpisodeStart::kReset);
+                             EpisodeStart start = EpisodeStart::kReset,
+                             std::vector<double>* qpos_trace = nullptr);
 
 // the controller's inputs read from d's joint state (see controller.h for the scaling)
 void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* inputs24);

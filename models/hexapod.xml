@@ -28,7 +28,7 @@
 
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.82 0.78" rgb2="0.68 0.68 0.64" width="512" height="512"/>
-    <material name="grid" texture="grid" texrepeat="16 16" reflectance="0.05"/>
+    <material name="grid" texture="grid" texrepeat="2 2" texuniform="true" reflectance="0.05"/>
   </asset>
 
   <worldbody>

@@ -8,11 +8,23 @@ add_executable(engine_tests
   engine/genome_file_test.cc
   engine/mujoco_model_test.cc
   engine/orientation_test.cc
+  engine/replay_test.cc
   engine/result_queue_test.cc
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# rendering: OSMesa, PNG and ffmpeg
+add_executable(render_tests
+  engine/image_test.cc
+  engine/offscreen_renderer_test.cc
+  engine/video_writer_test.cc
+  tasks/elite_render_test.cc
+)
+target_include_directories(render_tests PRIVATE ${CMAKE_SOURCE_DIR} ${LODEPNG_INCLUDE_DIR})
+target_link_libraries(render_tests PRIVATE ruda_tasks_render ${LODEPNG_LIBRARY} GTest::gtest_main)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # QD suites: no physics
 add_executable(qd_tests
@@ -33,10 +45,12 @@ gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # tasks: the simulation bound to the QD code
 add_executable(tasks_tests
   tasks/downstream_task_test.cc
+  tasks/elite_selection_test.cc
   tasks/experiment_test.cc
   tasks/hexapod_scorer_test.cc
   tasks/navigation_resimulation_test.cc
   tasks/run_config_test.cc
+  tasks/run_folder_test.cc
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
@@ -90,3 +104,55 @@ set_tests_properties(cli.run_unknown_variant PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.run_killed_and_resumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN})
 set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 600)
+
+# ruda render: a small run to render from (prepared once), the files it writes, and bad input
+set(RENDER_RUN ${CMAKE_CURRENT_BINARY_DIR}/render-run)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_run.json
+     "{\"iterations\": 3, \"batch_size\": 16, \"target_size\": 40, \"task_period\": 3}")
+add_test(NAME cli.render_prepare_run
+         COMMAND sh -c "rm -rf '${RENDER_RUN}' && '${RUDA_BIN}' run --task halfroll --variant ruda --seed 2 --threads 2 --config '${CMAKE_CURRENT_BINARY_DIR}/render_run.json' --out '${RENDER_RUN}'")
+set_tests_properties(cli.render_prepare_run PROPERTIES FIXTURES_SETUP render_run)
+add_test(NAME cli.render_best
+         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --seconds 1 --fps 10 --width 320 --height 240)
+set_tests_properties(cli.render_best PROPERTIES FIXTURES_REQUIRED render_run
+                     PASS_REGULAR_EXPRESSION "video:  .*render-run/videos/elite-[0-9]+.mp4.*poster: .*render-run/videos/poster.png")
+add_test(NAME cli.render_index_out_of_range
+         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --select index:0,99999)
+set_tests_properties(cli.render_index_out_of_range PROPERTIES FIXTURES_REQUIRED render_run
+                     PASS_REGULAR_EXPRESSION "ruda: error: --select index 99999 is out of range: the archive holds [0-9]+ elites")
+add_test(NAME cli.render_unknown_selection COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --select worst)
+set_tests_properties(cli.render_unknown_selection PROPERTIES FIXTURES_REQUIRED render_run
+                     PASS_REGULAR_EXPRESSION "ruda: error: --select 'worst' is not one of best, top:K")
+add_test(NAME cli.render_one_video_for_several
+         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --select top:2 --out ${CMAKE_CURRENT_BINARY_DIR}/two.mp4)
+set_tests_properties(cli.render_one_video_for_several PROPERTIES FIXTURES_REQUIRED render_run
+                     PASS_REGULAR_EXPRESSION "ruda: error: --out .*two.mp4 names one video but 2 behaviours are selected: add --montage")
+add_test(NAME cli.render_unwritable_output
+         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --out /dev/null/videos)
+set_tests_properties(cli.render_unwritable_output PROPERTIES FIXTURES_REQUIRED render_run
+                     PASS_REGULAR_EXPRESSION "ruda: error: cannot write to /dev/null/videos")
+add_test(NAME cli.render_without_ffmpeg
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent ${RUDA_BIN} render --run ${RENDER_RUN}
+                 --seconds 0.2 --out ${CMAKE_CURRENT_BINARY_DIR}/no-ffmpeg)
+set_tests_properties(cli.render_without_ffmpeg PROPERTIES FIXTURES_REQUIRED render_run
+                     PASS_REGULAR_EXPRESSION "ruda: error: ffmpeg not found on PATH")
+add_test(NAME cli.render_run_without_archive COMMAND ${RUDA_BIN} render --run ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(cli.render_run_without_archive PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: .*models is not a run folder")
+add_test(NAME cli.render_genome_needs_out COMMAND ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/g.json)
+set_tests_properties(cli.render_genome_needs_out PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: --genome needs --out")
+add_test(NAME cli.render_odd_size COMMAND ${RUDA_BIN} render --run ${CMAKE_SOURCE_DIR}/models --width 641)
+set_tests_properties(cli.render_odd_size PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: --width and --height must be even")
+# MuJoCo's GL loader picks EGL before OSMesa: the binary must not pull libEGL in
+add_test(NAME cli.render_binary_does_not_link_egl
+         COMMAND sh -c "ldd '${RUDA_BIN}' | grep -q libOSMesa && ! ldd '${RUDA_BIN}' | grep -q libEGL")
+string(REPEAT "0.3, -0.2, " 154 GENOME_VALUES)
+string(REGEX REPLACE ", $" "" GENOME_VALUES "${GENOME_VALUES}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/walker.json "{\"genome\": [${GENOME_VALUES}]}")
+add_test(NAME cli.render_genome_file
+         COMMAND ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --seconds 0.5
+                 --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
+set_tests_properties(cli.render_genome_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "video:  .*walker.mp4.*poster: .*walker.png.*5 frames of 320x240")
