@@ -7,6 +7,7 @@ add_library(ruda_tasks STATIC
   run_config.cc
   run_folder.cc
   downstream_task.cc
+  elite_selection.cc
   hexapod_scorer.cc
   navigation_resimulation.cc
   qd_tasks.cc
@@ -14,3 +15,7 @@ add_library(ruda_tasks STATIC
 )
 target_include_directories(ruda_tasks PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda_tasks PUBLIC ruda_engine ruda_qd)
+
+# elites to video: the rendering library is linked only by what renders
+add_library(ruda_tasks_render STATIC elite_render.cc render_benchmark.cc)
+target_link_libraries(ruda_tasks_render PUBLIC ruda_tasks ruda_render)

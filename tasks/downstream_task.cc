@@ -121,10 +121,21 @@ std::unique_ptr<DownstreamTask> make_downstream_task(TaskKind task) {
     case TaskKind::kNavigation:
       return std::make_unique<NavigationTask>();
     case TaskKind::kForward:
-      return std::make_unique<RankingTask>([](const Individual& i) { return final_x(i); }, 10);
     case TaskKind::kHalfRoll:
       return std::make_unique<RankingTask>(
-          [](const Individual& i) { return -std::abs(final_pitch(i) + std::numbers::pi / 2); }, 10);
+          [task](const Individual& i) { return elite_task_score(task, i); }, 10);
+  }
+  throw std::invalid_argument("unknown task");
+}
+
+double elite_task_score(TaskKind task, const Individual& i) {
+  switch (task) {
+    case TaskKind::kNavigation:
+      return std::hypot(displacement(i).x, displacement(i).y);
+    case TaskKind::kForward:
+      return final_x(i);
+    case TaskKind::kHalfRoll:
+      return -std::abs(final_pitch(i) + std::numbers::pi / 2);
   }
   throw std::invalid_argument("unknown task");
 }

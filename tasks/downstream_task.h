@@ -81,4 +81,9 @@ class NavigationTask : public DownstreamTask {
 
 std::unique_ptr<DownstreamTask> make_downstream_task(TaskKind task);
 
+// how well one elite does the task by itself, higher better: forward x_T and halfroll
+// -|pitch_T + pi/2| (the ranking solvers' scores); navigation, which composes elites, the
+// distance the elite travels
+double elite_task_score(TaskKind task, const Individual& elite);
+
 }  // namespace ruda

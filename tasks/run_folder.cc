@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "tasks/atomic_file.h"
 #include "tasks/hexapod_scorer.h"
@@ -145,6 +147,66 @@ void write_archive_folder(const std::string& dir, const Archive& a, const Releva
   }
   write_file_atomically((folder / "archive.csv").string(), csv);
   write_file_atomically((folder / "index.json").string(), index.dump(2) + "\n");
+}
+
+ArchiveRecords read_archive_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(dir) / "archive";
+  if (!fs::exists(folder / "index.json")) {
+    throw std::runtime_error(dir + " has no archive (archive/index.json is missing: the run has " +
+                             "not finished, or this is not a run folder)");
+  }
+  auto load = [&](const std::string& name) {
+    return read_npy((folder / (name + ".npy")).string());
+  };
+  const NpyArray genomes = load("genomes"), descriptors = load("descriptors"),
+                 fitness = load("fitness"), pose = load("final_pose"),
+                 pose_initial = load("final_pose_initial"), duty = load("duty_factor"),
+                 orientation = load("body_orientation"), observations = load("observations"),
+                 ids = load("ids"), in_buffer = load("in_buffer");
+  const std::size_t n = genomes.rows();
+  using Field = std::tuple<const char*, const NpyArray*, std::size_t>;  // width 0: any
+  for (const auto& [name, a, width] :
+       std::initializer_list<Field>{{"descriptors", &descriptors, 0},
+                                    {"fitness", &fitness, 1},
+                                    {"final_pose", &pose, 6},
+                                    {"final_pose_initial", &pose_initial, 6},
+                                    {"duty_factor", &duty, 6},
+                                    {"body_orientation", &orientation, 6},
+                                    {"observations", &observations, 0},
+                                    {"ids", &ids, 1},
+                                    {"in_buffer", &in_buffer, 1}}) {
+    if (a->rows() != n || (width && a->row_width() != width)) {
+      throw std::runtime_error((folder / name).string() + ".npy does not match genomes.npy (" +
+                               std::to_string(n) + " rows)");
+    }
+  }
+
+  ArchiveRecords r;
+  const std::size_t g = genomes.row_width(), d = descriptors.row_width(),
+                    o = observations.row_width();
+  r.descriptors.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(d));
+  auto row = [](const NpyArray& a, std::size_t i, std::size_t w) {
+    return std::vector<double>(a.values.begin() + i * w, a.values.begin() + (i + 1) * w);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    Individual e;
+    e.genome = row(genomes, i, g);
+    e.observation = row(observations, i, o);
+    e.features.resize(kFeatureCount);
+    std::copy_n(pose.values.begin() + i * 6, 6, e.features.begin() + kFeatureFinalPose);
+    std::copy_n(pose_initial.values.begin() + i * 6, 6,
+                e.features.begin() + kFeatureFinalPoseInitial);
+    std::copy_n(duty.values.begin() + i * 6, 6, e.features.begin() + kFeatureDutyFactor);
+    std::copy_n(orientation.values.begin() + i * 6, 6,
+                e.features.begin() + kFeatureBodyOrientation);
+    e.fitness = fitness.values[i];
+    e.id = static_cast<std::int64_t>(ids.values[i]);
+    for (std::size_t k = 0; k < d; ++k) r.descriptors(i, k) = descriptors.values[i * d + k];
+    r.elites.push_back(std::move(e));
+    r.in_buffer.push_back(in_buffer.values[i] != 0);
+  }
+  return r;
 }
 
 }  // namespace ruda

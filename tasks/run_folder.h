@@ -12,9 +12,11 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "qd/archive.h"
 #include "qd/relevance.h"
+#include "qd/types.h"
 
 namespace ruda {
 
@@ -25,6 +27,18 @@ const std::string& progress_header();
 // orientation, observations, ids, buffer membership, the buffer's descriptors
 void write_archive_folder(const std::string& dir, const Archive& archive,
                           const RelevanceBuffer* buffer);
+
+// an archive read back from a run folder: the elites in row order (genome, observation,
+// features, fitness, id), their descriptors, and which are in the relevance buffer
+struct ArchiveRecords {
+  std::vector<Individual> elites;
+  RowMatrix descriptors;        // (elites x d)
+  std::vector<bool> in_buffer;  // (elites)
+};
+
+// reads dir/archive/ as write_archive_folder wrote it; throws std::runtime_error naming what is
+// missing or inconsistent (no archive/ at all: the run has not finished)
+ArchiveRecords read_archive_folder(const std::string& dir);
 
 // writes text to dir/name atomically
 void write_run_file(const std::string& dir, const std::string& name, const std::string& text);
