@@ -10,6 +10,7 @@
 #include "engine/mujoco_model.h"
 #include "engine/throughput.h"
 #include "tasks/qd_benchmark.h"
+#include "tasks/render_benchmark.h"
 #include "tools/commands.h"
 #include "tools/progress.h"
 
@@ -25,6 +26,9 @@ struct BenchOptions {
   bool convergence = false;
   bool testspeed = false;
   bool qd = false;
+  bool render = false;
+  int frames = 60;
+  int clip_runs = 3;
   int archive_size = 5000;
   int controllers = 200;
   std::vector<double> timesteps = {0.001, 0.002, 0.004, 0.005, 0.01};
@@ -186,6 +190,43 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
   return 0;
 }
 
+int run_render(const BenchOptions& o, const mjModel* m) {
+  Progress progress("render bench", 100, "%");
+  RenderBenchmarkReport r =
+      run_render_benchmark(m, {{640, 480}, {1280, 720}}, {"draft", "standard", "high"}, o.frames,
+                           o.clip_runs, o.seed, [&](double f) { progress.update(100 * f); });
+  if (o.json) {
+    nlohmann::json sizes = nlohmann::json::array();
+    for (const auto& s : r.sizes) {
+      sizes.push_back({{"quality", s.quality},
+                       {"width", s.width},
+                       {"height", s.height},
+                       {"frames", s.frames},
+                       {"frames_per_s", s.frames_per_s}});
+    }
+    std::cout << nlohmann::json{{"render", sizes},
+                                {"clip_frames", r.clip_frames},
+                                {"clip_runs", r.clip_runs},
+                                {"clip_wall_s", r.clip_wall_s},
+                                {"clip_frames_per_s", r.clip_frames_per_s},
+                                {"machine", machine_description()}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::printf("offscreen rendering (OSMesa, %s): draw + caption + read back, median of %d frames\n",
+              machine_description().c_str(), o.frames);
+  for (const auto& s : r.sizes) {
+    std::printf("  %-8s  %4d x %-4d  %6.1f frames/s\n", s.quality.c_str(), s.width, s.height,
+                s.frames_per_s);
+  }
+  std::printf(
+      "3 s clip at 30 frames/s, 640 x 480, standard (replay, render, H.264): %.2f s wall, "
+      "%.1f frames/s (median of %d)\n",
+      r.clip_wall_s, r.clip_frames_per_s, r.clip_runs);
+  return 0;
+}
+
 }  // namespace
 
 CommandAction add_bench_command(CLI::App& app) {
@@ -206,6 +247,14 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_option("--archive-size", o->archive_size, "elites in the --qd benchmark's archive")
       ->check(CLI::Range(100, 100000))
       ->capture_default_str();
+  sub->add_flag("--render", o->render,
+                "measure offscreen rendering at 640x480 and 1280x720, and a whole 3 s clip");
+  sub->add_option("--frames", o->frames, "frames timed per size in the --render benchmark")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--clip-runs", o->clip_runs, "clips timed in the --render benchmark")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   sub->add_flag("--convergence", o->convergence,
                 "run the timestep convergence study instead of the throughput benchmark");
   sub->add_option("--controllers", o->controllers, "random controllers in the study")
@@ -221,6 +270,7 @@ CommandAction add_bench_command(CLI::App& app) {
   return [o] {
     ModelPtr m = load_model(o->model);
     if (o->qd) return run_qd(*o, m.get());
+    if (o->render) return run_render(*o, m.get());
     return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());
   };
 }

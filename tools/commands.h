@@ -12,6 +12,7 @@ using CommandAction = std::function<int()>;
 CommandAction add_eval_command(CLI::App& app);
 CommandAction add_bench_command(CLI::App& app);
 CommandAction add_run_command(CLI::App& app);
+CommandAction add_render_command(CLI::App& app);
 
 }  // namespace ruda
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   add(ruda::add_eval_command(app));
   add(ruda::add_bench_command(app));
   add(ruda::add_run_command(app));
+  add(ruda::add_render_command(app));
 
   try {
     app.parse(argc, argv);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up on a fresh Debian bookworm machine, builds, and runs a small real
-# experiment: RUDA on the moving-forward task for 100 iterations (about two minutes on 2 cores).
-# Prints where its results are.
+# experiment: RUDA on the moving-forward task for 100 iterations (about two minutes on 2 cores),
+# then renders its best behaviour to video. Prints where its results are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,4 +10,7 @@ tools/setup.sh
 out="results/quickstart-$(date +%Y%m%d-%H%M%S)"
 echo "quickstart: RUDA on moving forward, 100 iterations of 128 evaluations"
 build/ruda run --task forward --variant ruda --iterations 100 --seed 1 --out "$out"
+echo "quickstart: rendering the best behaviour (headless, OSMesa)"
+build/ruda render --run "$out" --select best
 echo "quickstart: results in $out (summary.json, progress.csv, archive/*.npy, archive/archive.csv)"
+echo "quickstart: video and poster in $out/videos"

@@ -10,6 +10,7 @@ PACKAGES=(
   cmake g++ make
   libmujoco-dev libmujoco-samples libqhull-dev libopengl-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libconcurrentqueue-dev libcli11-dev
+  libosmesa6-dev liblodepng-dev ffmpeg
   clang libomp-dev libclang-rt-dev clang-format ccache
 )
 
