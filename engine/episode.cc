@@ -26,17 +26,19 @@ int steps_in(double period, double dt) {
 // maps a network output in (-1, 1) onto [lo, hi]
 double to_range(double y, double lo, double hi) { return lo + 0.5 * (y + 1.0) * (hi - lo); }
 
-void apply_controller(const EpisodePlan& plan, std::span<const double> genome, mjData* d) {
+void apply_controller(const EpisodePlan& plan, std::span<const double> genome,
+                      EpisodeSimulator& sim) {
   const HexapodLayout& h = plan.layout;
   ControllerInputs in;
-  read_controller_inputs(h, d, in.data());
+  read_controller_inputs(h, sim.qpos(), sim.qvel(), in.data());
+  double* ctrl = sim.ctrl();
   ControllerOutputs y = controller_forward(genome, in);
   for (int l = 0; l < kLegs; ++l) {
     double alpha = to_range(y[2 * l], h.hip_range_lo[l], h.hip_range_hi[l]);
     double beta = to_range(y[2 * l + 1], h.knee_range_lo[l], h.knee_range_hi[l]);
-    d->ctrl[h.hip_actuator[l]] = alpha;
-    d->ctrl[h.knee_actuator[l]] = beta;
-    d->ctrl[h.ankle_actuator[l]] = -beta;
+    ctrl[h.hip_actuator[l]] = alpha;
+    ctrl[h.knee_actuator[l]] = beta;
+    ctrl[h.ankle_actuator[l]] = -beta;
   }
 }
 
@@ -54,17 +56,53 @@ Status warning_status(const mjData* d, std::string* reason) {
   return Status::kValid;
 }
 
-Pose torso_pose(const HexapodLayout& h, const mjData* d) {
-  const double* q = d->qpos + h.root_qpos;
+Pose torso_pose(const HexapodLayout& h, const double* qpos) {
+  const double* q = qpos + h.root_qpos;
   auto rpy = quat_to_roll_pitch_yaw(q + 3);
   return {q[0], q[1], q[2], rpy[0], rpy[1], rpy[2]};
 }
 
+// MuJoCo seen as an episode simulator: d's own arrays, MuJoCo's contacts and warnings
+class MujocoSimulator final : public EpisodeSimulator {
+ public:
+  MujocoSimulator(const mjModel* m, const EpisodePlan& plan, mjData* d)
+      : m_(m), plan_(plan), d_(d) {}
+  // a full reset (warm-start included) makes the episode independent of d's past
+  void reset() override { mj_resetData(m_, d_); }
+  void prepare() override { mj_forward(m_, d_); }
+  void step() override { mj_step(m_, d_); }
+  int nq() const override { return m_->nq; }
+  const double* qpos() const override { return d_->qpos; }
+  const double* qvel() const override { return d_->qvel; }
+  double* ctrl() override { return d_->ctrl; }
+  double time() const override { return d_->time; }
+  int contacts(std::array<bool, kLegs>& touching) const override {
+    touching.fill(false);
+    for (int c = 0; c < d_->ncon; ++c) {
+      const mjContact& con = d_->contact[c];
+      int other = -1, leg = plan_.leg_of_geom[con.geom1];
+      if (leg >= 0) {
+        other = con.geom2;
+      } else if ((leg = plan_.leg_of_geom[con.geom2]) >= 0) {
+        other = con.geom1;
+      }
+      if (leg >= 0 && other == plan_.layout.floor_geom) touching[leg] = true;
+    }
+    return d_->ncon;
+  }
+  Status trouble(std::string* reason) const override { return warning_status(d_, reason); }
+
+ private:
+  const mjModel* m_;
+  const EpisodePlan& plan_;
+  mjData* d_;
+};
+
 }  // namespace
 
-EpisodePlan make_episode_plan(const mjModel* m) {
+EpisodePlan make_episode_plan(const mjModel* m, double timestep) {
   EpisodePlan plan;
-  plan.timestep = m->opt.timestep;
+  plan.timestep = timestep > 0 ? timestep : m->opt.timestep;
   plan.total_steps = steps_in(kEpisodeSeconds, plan.timestep);
   plan.control_every = steps_in(1.0 / kControlHz, plan.timestep);
   plan.record_every = steps_in(1.0 / kRecordHz, plan.timestep);
@@ -79,18 +117,26 @@ EpisodePlan make_episode_plan(const mjModel* m) {
   return plan;
 }
 
-void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* in) {
+void read_controller_inputs(const HexapodLayout& h, const double* qpos, const double* qvel,
+                            double* in) {
   for (int l = 0; l < kLegs; ++l) {
     double hip_half = 0.5 * (h.hip_range_hi[l] - h.hip_range_lo[l]);
     double knee_half = 0.5 * (h.knee_range_hi[l] - h.knee_range_lo[l]);
-    in[2 * l] = d->qpos[h.hip_qpos[l]] / hip_half;
-    in[2 * l + 1] = d->qpos[h.knee_qpos[l]] / knee_half;
-    in[12 + 2 * l] = std::clamp(d->qvel[h.hip_qvel[l]] / kVelocityScale, -1.0, 1.0);
-    in[12 + 2 * l + 1] = std::clamp(d->qvel[h.knee_qvel[l]] / kVelocityScale, -1.0, 1.0);
+    in[2 * l] = qpos[h.hip_qpos[l]] / hip_half;
+    in[2 * l + 1] = qpos[h.knee_qpos[l]] / knee_half;
+    in[12 + 2 * l] = std::clamp(qvel[h.hip_qvel[l]] / kVelocityScale, -1.0, 1.0);
+    in[12 + 2 * l + 1] = std::clamp(qvel[h.knee_qvel[l]] / kVelocityScale, -1.0, 1.0);
   }
 }
 
 EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* d,
+                             std::span<const double> genome, std::int64_t index,
+                             EpisodeStart start_from, std::vector<double>* qpos_trace) {
+  MujocoSimulator sim(m, plan, d);
+  return run_episode(sim, plan, genome, index, start_from, qpos_trace);
+}
+
+EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
                              std::span<const double> genome, std::int64_t index,
                              EpisodeStart start_from, std::vector<double>* qpos_trace) {
   EvaluationResult r;
@@ -102,14 +148,14 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
   const HexapodLayout& h = plan.layout;
   FlushSubnormals float_mode;
   try {
-    // a full reset (warm-start included) makes the episode independent of d's past
-    if (start_from == EpisodeStart::kReset) mj_resetData(m, d);
-    mj_forward(m, d);
-    const Pose start = torso_pose(h, d);
+    if (start_from == EpisodeStart::kReset) sim.reset();
+    sim.prepare();
+    const double* qpos = sim.qpos();
+    const Pose start = torso_pose(h, qpos);
     double start_quat[4];
-    mju_copy4(start_quat, d->qpos + h.root_qpos + 3);
+    mju_copy4(start_quat, qpos + h.root_qpos + 3);
     auto trace = [&] {
-      if (qpos_trace) qpos_trace->insert(qpos_trace->end(), d->qpos, d->qpos + m->nq);
+      if (qpos_trace) qpos_trace->insert(qpos_trace->end(), qpos, qpos + sim.nq());
     };
     trace();
 
@@ -118,32 +164,22 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
     long contact_sum = 0;
     int step = 0;
     for (; step < plan.total_steps; ++step) {
-      if (step % plan.control_every == 0) apply_controller(plan, genome, d);
-      mj_step(m, d);
+      if (step % plan.control_every == 0) apply_controller(plan, genome, sim);
+      sim.step();
       trace();
 
-      if (Status s = warning_status(d, &r.reason); s != Status::kValid) {
+      if (Status s = sim.trouble(&r.reason); s != Status::kValid) {
         r.status = s;
         break;
       }
 
       // feet on the floor
-      std::array<bool, kLegs> touching{};
-      for (int c = 0; c < d->ncon; ++c) {
-        const mjContact& con = d->contact[c];
-        int other = -1, leg = plan.leg_of_geom[con.geom1];
-        if (leg >= 0) {
-          other = con.geom2;
-        } else if ((leg = plan.leg_of_geom[con.geom2]) >= 0) {
-          other = con.geom1;
-        }
-        if (leg >= 0 && other == h.floor_geom) touching[leg] = true;
-      }
+      std::array<bool, kLegs> touching;
+      contact_sum += sim.contacts(touching);
       for (int l = 0; l < kLegs; ++l) foot_steps[l] += touching[l];
-      contact_sum += d->ncon;
 
       // orientation relative to the start
-      auto rel = quat_relative(start_quat, d->qpos + h.root_qpos + 3);
+      auto rel = quat_relative(start_quat, qpos + h.root_qpos + 3);
       auto rpy = quat_to_roll_pitch_yaw(rel.data());
       for (int a = 0; a < 3; ++a) {
         orientation_steps[2 * a] += rpy[a] > kOrientationThreshold;
@@ -153,16 +189,16 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
       // streams at 10 Hz, with the plausibility check on the torso
       if ((step + 1) % plan.record_every == 0) {
         int t = (step + 1) / plan.record_every - 1;
-        Pose p = torso_pose(h, d);
+        Pose p = torso_pose(h, qpos);
         if (!std::isfinite(p.x + p.y + p.z) || p.z > kMaxTorsoHeight ||
             std::hypot(p.x - start.x, p.y - start.y) > kMaxHorizontalTravel) {
           r.status = Status::kFlyingOff;
-          r.reason = "torso left the plausible region at t = " + std::to_string(d->time) + " s";
+          r.reason = "torso left the plausible region at t = " + std::to_string(sim.time()) + " s";
           break;
         }
         for (int l = 0; l < kLegs; ++l) {
-          r.streams[(2 * l) * kSamples + t] = d->qpos[h.hip_qpos[l]];
-          r.streams[(2 * l + 1) * kSamples + t] = d->qpos[h.knee_qpos[l]];
+          r.streams[(2 * l) * kSamples + t] = qpos[h.hip_qpos[l]];
+          r.streams[(2 * l + 1) * kSamples + t] = qpos[h.knee_qpos[l]];
         }
         const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
         for (int k = 0; k < 6; ++k) r.streams[(12 + k) * kSamples + t] = values[k];
@@ -175,10 +211,10 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
     for (int l = 0; l < kLegs; ++l) r.duty_factor[l] = foot_steps[l] / n;
     for (int k = 0; k < 6; ++k) r.body_orientation[k] = orientation_steps[k] / n;
     r.mean_contacts = contact_sum / n;
-    r.final_pose = torso_pose(h, d);
+    r.final_pose = torso_pose(h, qpos);
     const double dx = r.final_pose.x - start.x, dy = r.final_pose.y - start.y;
     const double c = std::cos(start.yaw), s = std::sin(start.yaw);
-    auto rel = quat_relative(start_quat, d->qpos + h.root_qpos + 3);
+    auto rel = quat_relative(start_quat, qpos + h.root_qpos + 3);
     auto rpy = quat_to_roll_pitch_yaw(rel.data());
     r.final_pose_initial = {c * dx + s * dy, -s * dx + c * dy, r.final_pose.z - start.z,
                             rpy[0],          rpy[1],           rpy[2]};

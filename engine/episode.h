@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/episode_simulator.h"
 #include "engine/evaluation.h"
 #include "engine/hexapod.h"
 
@@ -31,8 +32,9 @@ struct EpisodePlan {
   std::vector<signed char> leg_of_geom;  // (ngeom) leg whose foot a geom is, or -1
 };
 
-// checks that the timestep divides the control and record periods; throws MujocoError if not
-EpisodePlan make_episode_plan(const mjModel* m);
+// checks that the timestep (the model's, or `timestep` when positive) divides the control and
+// record periods; throws MujocoError if not
+EpisodePlan make_episode_plan(const mjModel* m, double timestep = 0);
 
 // how an episode begins: from the model's initial state (every evaluation), or from wherever
 // d's last episode left the robot (re-simulating a sequence of actions, as navigation does)
@@ -48,7 +50,15 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
                              EpisodeStart start = EpisodeStart::kReset,
                              std::vector<double>* qpos_trace = nullptr);
 
-// the controller's inputs read from d's joint state (see controller.h for the scaling)
-void read_controller_inputs(const HexapodLayout& h, const mjData* d, double* inputs24);
+// the same episode on any engine (see episode_simulator.h); plan.timestep must be the engine's
+EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
+                             std::span<const double> genome, std::int64_t index,
+                             EpisodeStart start = EpisodeStart::kReset,
+                             std::vector<double>* qpos_trace = nullptr);
+
+// the controller's inputs read from a joint state in MuJoCo's layout (see controller.h for the
+// scaling)
+void read_controller_inputs(const HexapodLayout& h, const double* qpos, const double* qvel,
+                            double* inputs24);
 
 }  // namespace ruda
