@@ -8,6 +8,10 @@ add_library(ruda_tasks STATIC
   run_folder.cc
   downstream_task.cc
   elite_selection.cc
+  compare_report.cc
+  engine_compare.cc
+  engine_comparison.cc
+  reference_cases.cc
   hexapod_scorer.cc
   navigation_resimulation.cc
   qd_tasks.cc

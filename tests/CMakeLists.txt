@@ -26,6 +26,14 @@ target_include_directories(render_tests PRIVATE ${CMAKE_SOURCE_DIR} ${LODEPNG_IN
 target_link_libraries(render_tests PRIVATE ruda_tasks_render ${LODEPNG_LIBRARY} GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# the DART backend, when it is built
+if(TARGET ruda_dart)
+  add_executable(dart_tests engine/dart_backend_test.cc)
+  target_include_directories(dart_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(dart_tests PRIVATE ruda_engine GTest::gtest_main)
+  gtest_discover_tests(dart_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
+
 # QD suites: no physics
 add_executable(qd_tests
   qd/archive_test.cc
@@ -46,6 +54,7 @@ gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_executable(tasks_tests
   tasks/downstream_task_test.cc
   tasks/elite_selection_test.cc
+  tasks/engine_comparison_test.cc
   tasks/experiment_test.cc
   tasks/hexapod_scorer_test.cc
   tasks/navigation_resimulation_test.cc
@@ -156,3 +165,19 @@ add_test(NAME cli.render_genome_file
                  --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
 set_tests_properties(cli.render_genome_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "video:  .*walker.mp4.*poster: .*walker.png.*5 frames of 320x240")
+
+# ruda compare: a 5-controller comparison writes every file; bad input
+add_test(NAME cli.compare_two_sources COMMAND ${RUDA_BIN} compare --random 3 --genomes ${CMAKE_CURRENT_BINARY_DIR}/walker.json)
+set_tests_properties(cli.compare_two_sources PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: give one of --random N, --genomes FILE, --run DIR")
+add_test(NAME cli.compare_refuses_a_non_empty_folder COMMAND ${RUDA_BIN} compare --random 3 --out ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(cli.compare_refuses_a_non_empty_folder PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ruda: error: .*models exists and is not empty")
+if(TARGET ruda_dart)
+  add_test(NAME cli.compare_five_controllers
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/compare-5)
+  add_test(NAME cli.compare_unknown_detector COMMAND ${RUDA_BIN} compare --random 2 --collision havok
+           --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
+  set_tests_properties(cli.compare_unknown_detector PROPERTIES
+                       PASS_REGULAR_EXPRESSION "ruda: error: unknown collision detector 'havok'")
+endif()

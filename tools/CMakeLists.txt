@@ -1,6 +1,7 @@
 add_executable(ruda
   main.cc
   command_options.cc
+  compare_command.cc
   bench_command.cc
   eval_command.cc
   progress.cc

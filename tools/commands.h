@@ -13,6 +13,7 @@ CommandAction add_eval_command(CLI::App& app);
 CommandAction add_bench_command(CLI::App& app);
 CommandAction add_run_command(CLI::App& app);
 CommandAction add_render_command(CLI::App& app);
+CommandAction add_compare_command(CLI::App& app);
 
 }  // namespace ruda
 

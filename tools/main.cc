@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add(ruda::add_bench_command(app));
   add(ruda::add_run_command(app));
   add(ruda::add_render_command(app));
+  add(ruda::add_compare_command(app));
 
   try {
     app.parse(argc, argv);

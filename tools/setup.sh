@@ -11,6 +11,8 @@ PACKAGES=(
   libmujoco-dev libmujoco-samples libqhull-dev libopengl-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libconcurrentqueue-dev libcli11-dev
   libosmesa6-dev liblodepng-dev ffmpeg
+  libdart-dev libdart-external-ikfast-dev libdart-collision-ode-dev libdart-collision-bullet-dev
+  gnuplot-nox
   clang libomp-dev libclang-rt-dev clang-format ccache
 )
 

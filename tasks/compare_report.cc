@@ -1,0 +1,235 @@
+#include "tasks/compare_report.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include "engine/mujoco_model.h"
+#include "tasks/atomic_file.h"
+
+extern char** environ;
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double x, int digits = 6) {
+  if (std::isnan(x)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+
+std::string dt_label(double dt) { return "dt" + num(dt, 6); }
+
+std::string controllers_csv(const TimestepComparison& t) {
+  std::string csv =
+      "index,mujoco_status,dart_status,mujoco_x,mujoco_y,mujoco_yaw,dart_x,dart_y,dart_yaw,"
+      "dx,dy,dyaw,final_distance,trajectory_rms,mujoco_duty,dart_duty,duty_difference,"
+      "same_cell_navigation,same_cell_forward,same_cell_halfroll\n";
+  for (std::size_t i = 0; i < t.mujoco.size(); ++i) {
+    const auto& a = t.mujoco[i];
+    const auto& b = t.dart[i];
+    const auto& c = t.stats.controllers[i];
+    auto duty = [](const EvaluationResult& r) {
+      double s = 0;
+      for (double d : r.duty_factor) s += d;
+      return r.valid() ? s / kLegs : NAN;
+    };
+    auto pose = [](const EvaluationResult& r, double v) { return r.valid() ? v : NAN; };
+    std::ostringstream row;
+    row << i << ',' << status_name(a.status) << ',' << status_name(b.status) << ','
+        << num(pose(a, a.final_pose.x)) << ',' << num(pose(a, a.final_pose.y)) << ','
+        << num(pose(a, a.final_pose.yaw)) << ',' << num(pose(b, b.final_pose.x)) << ','
+        << num(pose(b, b.final_pose.y)) << ',' << num(pose(b, b.final_pose.yaw)) << ',';
+    if (c.both_valid) {
+      row << num(c.dx) << ',' << num(c.dy) << ',' << num(c.dyaw) << ',' << num(c.final_distance)
+          << ',' << num(c.trajectory_rms) << ',';
+    } else {
+      row << ",,,,,";
+    }
+    row << num(duty(a)) << ',' << num(duty(b)) << ','
+        << (c.both_valid ? num(c.duty_difference) : "") << ',' << c.same_cell[0] << ','
+        << c.same_cell[1] << ',' << c.same_cell[2] << '\n';
+    csv += row.str();
+  }
+  return csv;
+}
+
+// runs gnuplot on a script; throws with its last message on failure
+void run_gnuplot(const std::string& script, const std::string& log) {
+  const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0) throw std::runtime_error("cannot write " + log);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+  std::string program = "gnuplot", path = script;
+  char* argv[] = {program.data(), path.data(), nullptr};
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(log_fd);
+  if (spawned != 0) {
+    fs::remove(log);
+    throw std::runtime_error(
+        spawned == ENOENT ? "gnuplot not found on PATH (install it: apt-get install gnuplot-nox)"
+                          : "could not start gnuplot");
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  fs::remove(log);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("gnuplot failed on " + script + ": " + last);
+  }
+}
+
+}  // namespace
+
+std::string compare_summary(const CompareReport& r) {
+  std::ostringstream s;
+  s << "# MuJoCo vs DART\n\n"
+    << r.controllers << " controllers (" << r.source << "), DART collision detector " << r.collision
+    << ", " << r.threads << " threads, MuJoCo " << mujoco_version() << ", DART 6.12\n";
+  for (const auto& t : r.timesteps) {
+    const auto& c = t.stats;
+    s << "\n## timestep " << num(t.timestep) << " s\n\n"
+      << "- valid: MuJoCo " << c.a.valid << ", DART " << c.b.valid << " of " << r.controllers
+      << "\n"
+      << "- per controller (medians): final position " << num(c.median_final_distance, 3)
+      << " m apart, torso trajectory RMS " << num(c.median_trajectory_rms, 3) << " m, duty factor "
+      << num(c.median_duty_difference, 3) << " apart\n"
+      << "- same grid cell: navigation " << num(100 * c.same_cell_fraction[0], 3) << " %, forward "
+      << num(100 * c.same_cell_fraction[1], 3) << " %, halfroll "
+      << num(100 * c.same_cell_fraction[2], 3) << " %\n"
+      << "- over the set: mean distance travelled MuJoCo " << num(c.a.mean_distance, 3)
+      << " m, DART " << num(c.b.mean_distance, 3) << " m; mean duty factor "
+      << num(c.a.mean_duty, 3) << " vs " << num(c.b.mean_duty, 3) << "; KS statistic final x "
+      << num(c.overlap.ks_final_x, 3) << ", y " << num(c.overlap.ks_final_y, 3) << ", duty "
+      << num(c.overlap.ks_duty, 3) << "\n"
+      << "- navigation grid (50 x 50): MuJoCo fills " << c.a.cells[0] << " cells, DART "
+      << c.b.cells[0] << ", overlap (Jaccard) " << num(c.overlap.cell_jaccard[0], 3) << "\n"
+      << "- speed: MuJoCo " << num(t.speed.mujoco_steps_per_s, 4) << " steps/s ("
+      << num(t.speed.mujoco_evals_per_s, 4) << " evals/s), DART "
+      << num(t.speed.dart_steps_per_s, 4) << " steps/s (" << num(t.speed.dart_evals_per_s, 4)
+      << " evals/s): MuJoCo/DART " << num(t.speed.ratio(), 3) << "\n"
+      << "- reference cases:\n";
+    for (const auto& rc : t.reference) {
+      s << "  - " << rc.name << " (" << rc.quantity
+        << "): " << (std::isnan(rc.expected) ? "" : "expected " + num(rc.expected) + ", ")
+        << "MuJoCo " << num(rc.mujoco) << ", DART " << num(rc.dart) << " " << rc.unit << " -> "
+        << (rc.passes ? "pass" : "FAIL") << " (" << rc.note << ")\n";
+    }
+  }
+  return s.str();
+}
+
+void write_compare_outputs(const std::string& dir, const CompareReport& r) {
+  const fs::path folder(dir);
+  auto put = [&](const std::string& name, const std::string& text) {
+    write_file_atomically((folder / name).string(), text);
+  };
+
+  nlohmann::json j = {{"source", r.source},
+                      {"controllers", r.controllers},
+                      {"collision", r.collision},
+                      {"threads", r.threads},
+                      {"mujoco_version", mujoco_version()},
+                      {"dart_version", "6.12"},
+                      {"timesteps", nlohmann::json::array()}};
+  std::string distributions =
+      "timestep,engine,valid,mean_x,mean_y,std_x,std_y,mean_distance,mean_duty,"
+      "cells_navigation,cells_forward,cells_halfroll\n";
+  std::string speed =
+      "timestep,mujoco_steps_per_s,dart_steps_per_s,ratio,mujoco_evals_per_s,dart_evals_per_s\n";
+  std::string reference = "timestep,name,quantity,unit,expected,mujoco,dart,tolerance,passes\n";
+  std::string script = "set terminal pngcairo size 900,700\nset datafile separator ','\n";
+  std::vector<std::string> plots;
+  for (const auto& t : r.timesteps) {
+    const std::string label = dt_label(t.timestep);
+    nlohmann::json refs = nlohmann::json::array();
+    for (const auto& c : t.reference) {
+      refs.push_back(to_json(c));
+      reference += num(t.timestep) + "," + c.name + "," + c.quantity + "," + c.unit + "," +
+                   num(c.expected) + "," + num(c.mujoco) + "," + num(c.dart) + "," +
+                   num(c.tolerance) + "," + (c.passes ? "true" : "false") + "\n";
+    }
+    j["timesteps"].push_back({{"timestep", t.timestep},
+                              {"comparison", to_json(t.stats)},
+                              {"speed",
+                               {{"mujoco_steps_per_s", t.speed.mujoco_steps_per_s},
+                                {"dart_steps_per_s", t.speed.dart_steps_per_s},
+                                {"mujoco_evals_per_s", t.speed.mujoco_evals_per_s},
+                                {"dart_evals_per_s", t.speed.dart_evals_per_s},
+                                {"mujoco_over_dart", t.speed.ratio()}}},
+                              {"reference_cases", refs}});
+    using Named = std::pair<const char*, const Distribution*>;
+    for (const auto& [engine, d] :
+         std::initializer_list<Named>{{"mujoco", &t.stats.a}, {"dart", &t.stats.b}}) {
+      distributions += num(t.timestep) + "," + engine + "," + std::to_string(d->valid) + "," +
+                       num(d->mean_x) + "," + num(d->mean_y) + "," + num(d->std_x) + "," +
+                       num(d->std_y) + "," + num(d->mean_distance) + "," + num(d->mean_duty) + "," +
+                       std::to_string(d->cells[0]) + "," + std::to_string(d->cells[1]) + "," +
+                       std::to_string(d->cells[2]) + "\n";
+    }
+    speed += num(t.timestep) + "," + num(t.speed.mujoco_steps_per_s) + "," +
+             num(t.speed.dart_steps_per_s) + "," + num(t.speed.ratio()) + "," +
+             num(t.speed.mujoco_evals_per_s) + "," + num(t.speed.dart_evals_per_s) + "\n";
+    put("controllers-" + label + ".csv", controllers_csv(t));
+
+    // the plots, written under temporary names and renamed once gnuplot succeeds
+    const std::string data = (folder / ("controllers-" + label + ".csv")).string();
+    const std::string positions = (folder / ("final-positions-" + label + ".png")).string();
+    const std::string distance = (folder / ("final-distance-" + label + ".png")).string();
+    const int valid = t.stats.a.valid && t.stats.b.valid
+                          ? std::max(1, std::min(t.stats.a.valid, t.stats.b.valid))
+                          : 1;
+    script += "set output '" + positions + ".partial'\nset title 'final torso positions, " +
+              std::to_string(r.controllers) + " controllers, dt " + num(t.timestep) +
+              " s'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nset grid\n" +
+              "plot '" + data + "' every ::1 using 4:5 with points pt 7 ps 0.7 title 'MuJoCo', '" +
+              data + "' every ::1 using 7:8 with points pt 6 ps 0.9 title 'DART'\n" +
+              "set output '" + distance + ".partial'\nset size noratio\n" +
+              "set title 'per-controller distance between the engines'' final positions'\n" +
+              "set xlabel 'distance (m)'\nset ylabel 'fraction of controllers'\n" + "plot '" +
+              data + "' every ::1 using 13:(1.0/" + std::to_string(valid) +
+              ") smooth cumulative with lines lw 2 title 'CDF'\n";
+    plots.push_back(positions);
+    plots.push_back(distance);
+  }
+  put("compare.json", j.dump(2) + "\n");
+  put("distributions.csv", distributions);
+  put("speed.csv", speed);
+  put("reference.csv", reference);
+
+  const std::string script_path = (folder / ".plots.gp").string();
+  write_file_atomically(script_path, script + "unset output\n");
+  try {
+    run_gnuplot(script_path, script_path + ".log");
+  } catch (...) {
+    fs::remove(script_path);
+    for (const auto& p : plots) fs::remove(p + ".partial");
+    throw;
+  }
+  fs::remove(script_path);
+  for (const auto& p : plots) fs::rename(p + ".partial", p);
+  put("compare.md", compare_summary(r));
+}
+
+}  // namespace ruda

@@ -1,0 +1,118 @@
+// ruda compare: the same controllers on MuJoCo and on DART, and a report of how they differ.
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "engine/genome_file.h"
+#include "engine/mujoco_model.h"
+#include "engine/random_genomes.h"
+#include "tasks/compare_report.h"
+#include "tasks/elite_selection.h"
+#include "tasks/run_config.h"
+#include "tools/commands.h"
+#include "tools/progress.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareCommandOptions {
+  int random = 0;
+  std::string genome_file, run, select = "top:20", out, model;
+  std::uint64_t seed = 1;
+  CompareOptions compare;
+  CLI::Option *random_opt = nullptr, *model_opt = nullptr;
+};
+
+std::string default_folder() {
+  std::time_t t = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  std::string base = std::string("results/compare-") + stamp, name = base;
+  for (int k = 2; fs::exists(name); ++k) name = base + "-" + std::to_string(k);
+  return name;
+}
+
+int run_compare(CompareCommandOptions& o) {
+  // checked arguments: one source of controllers, an output that holds nothing yet
+  const int sources = (o.random_opt->count() > 0) + !o.genome_file.empty() + !o.run.empty();
+  if (sources > 1) throw std::invalid_argument("give one of --random N, --genomes FILE, --run DIR");
+  if (!o.run.empty() && o.model_opt->count()) {
+    throw std::invalid_argument("--model is not for --run: a run is compared on its own model");
+  }
+  if (o.random < 1) throw std::invalid_argument("--random must be at least 1");
+  const std::string dir = o.out.empty() ? default_folder() : o.out;
+  if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {
+    throw std::runtime_error(dir + " exists and is not empty: choose another --out");
+  }
+
+  // load the controllers and the model they belong to
+  std::vector<Genome> genomes;
+  std::string source, model_path = o.model;
+  if (!o.run.empty()) {
+    RunConfig config;
+    read_config_file((fs::path(o.run) / "config.json").string(), config);
+    const ArchiveRecords archive = read_archive_folder(o.run);
+    for (std::size_t row :
+         select_elites(parse_elite_selection(o.select), archive, config.task_kind(), o.seed)) {
+      genomes.push_back(archive.elites[row].genome);
+    }
+    source = "elites " + o.select + " of " + o.run;
+    model_path = config.model.empty() ? default_model_path() : config.model;
+  } else if (!o.genome_file.empty()) {
+    genomes = read_genome_file(o.genome_file);
+    source = o.genome_file;
+  } else {
+    genomes = random_genomes(o.seed, o.random);
+    source = std::to_string(o.random) + " random controllers, seed " + std::to_string(o.seed);
+  }
+  ModelPtr model = load_model(model_path);
+
+  // run both engines at every timestep
+  CompareReport report;
+  {
+    Progress progress("compare",
+                      static_cast<double>(std::max<std::size_t>(1, o.compare.timesteps.size())) * 3,
+                      "runs");
+    report = compare_engines(model.get(), genomes, source, o.compare,
+                             [&](int done, int) { progress.update(done); });
+  }
+  fs::create_directories(dir);
+  write_compare_outputs(dir, report);
+
+  // summary
+  std::cout << compare_summary(report) << "\nresults in " << dir
+            << " (compare.json, compare.md, *.csv, *.png)\n";
+  return 0;
+}
+
+}  // namespace
+
+CommandAction add_compare_command(CLI::App& app) {
+  auto o = std::make_shared<CompareCommandOptions>();
+  o->random = 50;
+  CLI::App* sub = app.add_subcommand(
+      "compare", "run the same controllers on MuJoCo and DART and report how they differ");
+  o->random_opt = sub->add_option("--random", o->random, "random controllers (the default: 50)");
+  sub->add_option("--genomes", o->genome_file, "controllers from a genome file (JSON)");
+  sub->add_option("--run", o->run, "elites of a finished run");
+  sub->add_option("--select", o->select, "which elites of --run (as ruda render)")
+      ->capture_default_str();
+  sub->add_option("--timestep", o->compare.timesteps,
+                  "timesteps to compare at (s), both engines at each; default the model's")
+      ->check(CLI::Range(1e-5, 0.1));
+  sub->add_option("--collision", o->compare.collision,
+                  "DART collision detector: ode (default), bullet, fcl, dart")
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
+      ->capture_default_str();
+  sub->add_option("--out", o->out, "output folder (default results/compare-DATE)");
+  add_threads_option(sub, o->compare.threads);
+  add_model_option(sub, o->model);
+  o->model_opt = sub->get_option("--model");
+  return [o] { return run_compare(*o); };
+}
+
+}  // namespace ruda
