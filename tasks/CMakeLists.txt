@@ -1,11 +1,16 @@
 # tasks/ binds the simulation (engine/) to the QD code (qd/)
 add_library(ruda_tasks STATIC
+  analysis.cc
   atomic_file.cc
   checkpoint.cc
   experiment.cc
+  gnuplot.cc
+  hand_coded_grids.cc
   npy.cc
   run_config.cc
   run_folder.cc
+  run_records.cc
+  statistics.cc
   downstream_task.cc
   elite_selection.cc
   compare_report.cc

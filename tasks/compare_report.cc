@@ -1,10 +1,5 @@
 #include "tasks/compare_report.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,8 +9,7 @@
 
 #include "engine/mujoco_model.h"
 #include "tasks/atomic_file.h"
-
-extern char** environ;
+#include "tasks/gnuplot.h"
 
 namespace ruda {
 namespace {
@@ -63,41 +57,6 @@ std::string controllers_csv(const TimestepComparison& t) {
     csv += row.str();
   }
   return csv;
-}
-
-// runs gnuplot on a script; throws with its last message on failure
-void run_gnuplot(const std::string& script, const std::string& log) {
-  const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (log_fd < 0) throw std::runtime_error("cannot write " + log);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
-  std::string program = "gnuplot", path = script;
-  char* argv[] = {program.data(), path.data(), nullptr};
-  pid_t pid = -1;
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(log_fd);
-  if (spawned != 0) {
-    fs::remove(log);
-    throw std::runtime_error(
-        spawned == ENOENT ? "gnuplot not found on PATH (install it: apt-get install gnuplot-nox)"
-                          : "could not start gnuplot");
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  fs::remove(log);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("gnuplot failed on " + script + ": " + last);
-  }
 }
 
 }  // namespace
@@ -200,12 +159,13 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
     const int valid = t.stats.a.valid && t.stats.b.valid
                           ? std::max(1, std::min(t.stats.a.valid, t.stats.b.valid))
                           : 1;
-    script += "set output '" + positions + ".partial'\nset title 'final torso positions, " +
-              std::to_string(r.controllers) + " controllers, dt " + num(t.timestep) +
+    script += "set output " + gnuplot_quoted(output_for(positions)) +
+              "\nset title 'final torso positions, " + std::to_string(r.controllers) +
+              " controllers, dt " + num(t.timestep) +
               " s'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nset grid\n" +
               "plot '" + data + "' every ::1 using 4:5 with points pt 7 ps 0.7 title 'MuJoCo', '" +
               data + "' every ::1 using 7:8 with points pt 6 ps 0.9 title 'DART'\n" +
-              "set output '" + distance + ".partial'\nset size noratio\n" +
+              "set output " + gnuplot_quoted(output_for(distance)) + "\nset size noratio\n" +
               "set title 'per-controller distance between the engines'' final positions'\n" +
               "set xlabel 'distance (m)'\nset ylabel 'fraction of controllers'\n" + "plot '" +
               data + "' every ::1 using 13:(1.0/" + std::to_string(valid) +
@@ -218,17 +178,7 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
   put("speed.csv", speed);
   put("reference.csv", reference);
 
-  const std::string script_path = (folder / ".plots.gp").string();
-  write_file_atomically(script_path, script + "unset output\n");
-  try {
-    run_gnuplot(script_path, script_path + ".log");
-  } catch (...) {
-    fs::remove(script_path);
-    for (const auto& p : plots) fs::remove(p + ".partial");
-    throw;
-  }
-  fs::remove(script_path);
-  for (const auto& p : plots) fs::rename(p + ".partial", p);
+  run_gnuplot(script, (folder / ".plots.gp").string(), plots);
   put("compare.md", compare_summary(r));
 }
 

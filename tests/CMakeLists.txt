@@ -56,10 +56,12 @@ add_executable(tasks_tests
   tasks/elite_selection_test.cc
   tasks/engine_comparison_test.cc
   tasks/experiment_test.cc
+  tasks/hand_coded_grids_test.cc
   tasks/hexapod_scorer_test.cc
   tasks/navigation_resimulation_test.cc
   tasks/run_config_test.cc
   tasks/run_folder_test.cc
+  tasks/statistics_test.cc
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
@@ -181,3 +183,12 @@ if(TARGET ruda_dart)
   set_tests_properties(cli.compare_unknown_detector PROPERTIES
                        PASS_REGULAR_EXPRESSION "ruda: error: unknown collision detector 'havok'")
 endif()
+
+# ruda sweep and ruda analyze on a tiny grid of real runs
+add_test(NAME cli.sweep_and_analyze
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_analyze_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)
+set_tests_properties(cli.sweep_and_analyze PROPERTIES TIMEOUT 600)
+add_test(NAME cli.analyze_needs_runs COMMAND ${RUDA_BIN} analyze)
+set_tests_properties(cli.analyze_needs_runs PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.sweep_unknown_variant COMMAND ${RUDA_BIN} sweep --variants ruda,nope --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.sweep_unknown_variant PROPERTIES PASS_REGULAR_EXPRESSION "ruda: error: unknown variant 'nope'")

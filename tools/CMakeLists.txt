@@ -1,5 +1,6 @@
 add_executable(ruda
   main.cc
+  analyze_command.cc
   command_options.cc
   compare_command.cc
   bench_command.cc

@@ -14,6 +14,8 @@ CommandAction add_bench_command(CLI::App& app);
 CommandAction add_run_command(CLI::App& app);
 CommandAction add_render_command(CLI::App& app);
 CommandAction add_compare_command(CLI::App& app);
+CommandAction add_analyze_command(CLI::App& app);
+CommandAction add_sweep_command(CLI::App& app);
 
 }  // namespace ruda
 

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   add(ruda::add_run_command(app));
   add(ruda::add_render_command(app));
   add(ruda::add_compare_command(app));
+  add(ruda::add_analyze_command(app));
+  add(ruda::add_sweep_command(app));
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,29 @@
+// ruda analyze: the paper's evaluation from run folders. Runs are grouped by (task, variant);
+// across the replications of each group it draws the score curves (Fig. 3), the archives
+// (Fig. 2), the Duty-Factor and Body-Orientation grids (Figs. 4, 5) and the coverage given a
+// minimum fitness (Fig. 6), and tests the variants against each other (Wilcoxon rank-sum,
+// Holm-Bonferroni per family). "Fitness" here is the task's per-elite score
+// (elite_task_score): RUDA and R-MeS have no QD fitness, and the task is what is compared.
+//
+//   report.md                    tables and the figures, by relative path
+//   final.csv                    per run: final task and container scores, coverages, archive size
+//   stats.csv                    every comparison: medians, W, p, Holm-adjusted p, significance
+//   figures/*.png                the figures
+//   data/*.csv                   the numbers behind each figure
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ruda {
+
+struct AnalysisSummary {
+  int runs = 0, groups = 0, figures = 0, comparisons = 0;
+  std::string report;  // path of report.md
+};
+
+// reads every run folder, analyses and writes into out (created); throws std::runtime_error
+// naming a run folder that is not finished or malformed, and std::invalid_argument for no runs
+AnalysisSummary analyze_runs(const std::vector<std::string>& run_dirs, const std::string& out);
+
+}  // namespace ruda

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# ruda sweep on a tiny grid (forward x {ruda, hc} x 2 seeds) runs, analyses, and on a second call
+# skips the finished runs; ruda analyze writes every figure and table.
+set -euo pipefail
+ruda=$1
+out=$2
+rm -rf "$out"
+mkdir -p "$out"
+echo '{"batch_size": 16, "target_size": 40, "task_period": 2, "encoder_max_epochs": 3}' > "$out/small.json"
+"$ruda" sweep --tasks forward --variants ruda,hc --seeds 1,2 --iterations 4 --jobs 2 \
+  --config "$out/small.json" --out "$out/sweep" > "$out/first.log"
+grep -q "4 runs, 4 to do" "$out/first.log"
+"$ruda" sweep --tasks forward --variants ruda,hc --seeds 1,2 --iterations 4 --jobs 2 \
+  --config "$out/small.json" --out "$out/sweep" > "$out/second.log"
+grep -q "4 runs, 0 to do" "$out/second.log"
+
+a="$out/sweep/analysis"
+for f in report.md final.csv stats.csv; do [ -s "$a/$f" ] || { echo "missing $f"; exit 1; }; done
+figures=(fig3-forward-task-score fig3-forward-container-score fig6-forward-duty_factor-coverage
+         fig6-forward-body_orientation-coverage)
+for v in ruda hc; do
+  figures+=("fig2-forward-$v-archive" "fig4-forward-$v-duty_factor" "fig5-forward-$v-body_orientation")
+done
+for f in "${figures[@]}"; do
+  p="$a/figures/$f.png"
+  [ "$(head -c 4 "$p" | tail -c 3)" = "PNG" ] || { echo "not a PNG: $p"; exit 1; }
+  grep -q "figures/$f.png" "$a/report.md" || { echo "report does not show $f"; exit 1; }
+done
+[ "$(ls "$a/figures" | wc -l)" -eq ${#figures[@]} ] || { echo "unexpected figures"; exit 1; }
+# one row per run; one comparison per metric (two variants)
+[ "$(wc -l < "$a/final.csv")" -eq 5 ] || { echo "final.csv rows"; exit 1; }
+[ "$(wc -l < "$a/stats.csv")" -eq 5 ] || { echo "stats.csv rows"; exit 1; }
+grep -q "^forward,task_score,hc,ruda,2,2," "$a/stats.csv" || { echo "stats.csv content"; exit 1; }
+[ "$(head -1 "$a/data/curves-forward-ruda.csv")" = "iteration,task_median,task_q25,task_q75,container_median,container_q25,container_q75" ]
+if ls -A "$a" | grep -q -E 'partial|\.gp'; then echo "temporary files left"; exit 1; fi
+# a folder that is not a finished run is refused
+if "$ruda" analyze "$out/sweep/logs" 2> "$out/err.log"; then echo "accepted a non-run"; exit 1; fi
+grep -q "is not a run folder" "$out/err.log"
+echo "sweep and analysis complete"
