@@ -269,7 +269,7 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
               "archive of " + v + " on " + task + ", seed " + std::to_string(r.config.seed) + ": " +
               std::to_string(plane.rows()) + " elites" +
               (projected
-                   ? "\n(learned descriptors projected on their first two principal components)"
+                   ? "\n(descriptors projected on their first two principal components)"
                    : "")) +
           "\nset xlabel " + gnuplot_quoted(axis + " 1") + "\nset ylabel " +
           gnuplot_quoted(axis + " 2") + "\nset key outside right\nset grid\nset colorbox\n" +
