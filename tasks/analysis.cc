@@ -39,10 +39,10 @@ std::vector<double> elite_scores(const RunRecord& r) {
   return s;
 }
 
-// the share of the space's cells an archive fills at all
+// the share of the space's cells an archive fills at all, in percent
 double coverage(const RunRecord& r, HandCodedSpace space) {
   const auto best = best_score_per_cell(space, r.archive.elites, elite_scores(r));
-  return coverage_curve(best, {-std::numeric_limits<double>::infinity()})[0];
+  return 100 * coverage_curve(best, {-std::numeric_limits<double>::infinity()})[0];
 }
 
 // the descriptors in 2-D: as they are, or their first two principal components
@@ -64,9 +64,9 @@ const Metric kMetrics[] = {
     {"task_score", "task score", [](const RunRecord& r) { return r.final_task_score; }},
     {"container_score", "container score",
      [](const RunRecord& r) { return r.final_container_score; }},
-    {"coverage_duty_factor", "Duty-Factor coverage",
+    {"coverage_duty_factor", "Duty-Factor coverage (%)",
      [](const RunRecord& r) { return coverage(r, HandCodedSpace::kDutyFactor); }},
-    {"coverage_body_orientation", "Body-Orientation coverage",
+    {"coverage_body_orientation", "Body-Orientation coverage (%)",
      [](const RunRecord& r) { return coverage(r, HandCodedSpace::kBodyOrientation); }},
 };
 
@@ -144,10 +144,7 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
     for (const auto& v : variants) {
       md << "| " << v << " | " << groups[{task, v}].size();
       for (const auto& m : kMetrics) {
-        // coverages in percent of the grid's cells
-        const double unit = std::string(m.name).starts_with("coverage") ? 100 : 1;
-        std::vector<double> x = finals[{task, v}][m.name];
-        for (double& e : x) e *= unit;
+        const auto& x = finals[{task, v}][m.name];
         const auto iqr = interquartile_range(x);
         md << " | " << num(sample_median(x), 4) << " [" << num(iqr[0], 3) << ", " << num(iqr[1], 3)
            << "]";
@@ -268,9 +265,8 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
           gnuplot_quoted(
               "archive of " + v + " on " + task + ", seed " + std::to_string(r.config.seed) + ": " +
               std::to_string(plane.rows()) + " elites" +
-              (projected
-                   ? "\n(descriptors projected on their first two principal components)"
-                   : "")) +
+              (projected ? "\n(descriptors projected on their first two principal components)"
+                         : "")) +
           "\nset xlabel " + gnuplot_quoted(axis + " 1") + "\nset ylabel " +
           gnuplot_quoted(axis + " 2") + "\nset key outside right\nset grid\nset colorbox\n" +
           "set cblabel " + gnuplot_quoted(score_label(task)) + "\nset palette rgb 33,13,10\n" +

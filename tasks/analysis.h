@@ -6,7 +6,8 @@
 // (elite_task_score): RUDA and R-MeS have no QD fitness, and the task is what is compared.
 //
 //   report.md                    tables and the figures, by relative path
-//   final.csv                    per run: final task and container scores, coverages, archive size
+//   final.csv                    per run: final task and container scores, coverages (% of the
+//                                grid's cells), archive size
 //   stats.csv                    every comparison: medians, W, p, Holm-adjusted p, significance
 //   figures/*.png                the figures
 //   data/*.csv                   the numbers behind each figure
