@@ -121,7 +121,7 @@ set(RENDER_RUN ${CMAKE_CURRENT_BINARY_DIR}/render-run)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_run.json
      "{\"iterations\": 3, \"batch_size\": 16, \"target_size\": 40, \"task_period\": 3}")
 add_test(NAME cli.render_prepare_run
-         COMMAND sh -c "rm -rf '${RENDER_RUN}' && '${RUDA_BIN}' run --task halfroll --variant ruda --seed 2 --threads 2 --config '${CMAKE_CURRENT_BINARY_DIR}/render_run.json' --out '${RENDER_RUN}'")
+         COMMAND sh -c "rm -rf '${RENDER_RUN}' && '${RUDA_BIN}' run --task halfroll --variant rmes --seed 2 --threads 2 --config '${CMAKE_CURRENT_BINARY_DIR}/render_run.json' --out '${RENDER_RUN}'")
 set_tests_properties(cli.render_prepare_run PROPERTIES FIXTURES_SETUP render_run)
 add_test(NAME cli.render_best
          COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --seconds 1 --fps 10 --width 320 --height 240)

@@ -4,6 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache: paths relative to the checkout, so clones in other folders share cached objects
 export CCACHE_BASEDIR="$PWD"
+# the sanitizer builds carry debug info, whose compile folder ccache would otherwise hash: without
+# this, every clone recompiles them (measured: the ASan build took 650 s on a warm cache)
+export CCACHE_NOHASHDIR=1
 
 # what each package is for is in README.md ("Dependencies")
 PACKAGES=(

@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache: paths relative to the checkout, so clones in other folders share cached objects
 export CCACHE_BASEDIR="$PWD"
+# the sanitizer builds carry debug info, whose compile folder ccache would otherwise hash: without
+# this, every clone recompiles them (measured: the ASan build took 650 s on a warm cache)
+export CCACHE_NOHASHDIR=1
 jobs=$(nproc)
 start=$SECONDS
 stage() { echo "== $1 ($((SECONDS - start)) s so far)"; }
