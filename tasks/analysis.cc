@@ -3,17 +3,16 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "tasks/atomic_file.h"
-#include "tasks/downstream_task.h"
 #include "tasks/gnuplot.h"
 #include "tasks/hand_coded_grids.h"
 #include "tasks/run_records.h"
 #include "tasks/statistics.h"
+#include "tasks/table_number.h"
 
 namespace ruda {
 namespace {
@@ -23,25 +22,11 @@ namespace fs = std::filesystem;
 constexpr int kThresholds = 40;  // f_min values in the coverage curves
 constexpr double kSignificance = 0.05;
 
-std::string num(double x, int digits = 6) {
-  if (std::isnan(x)) return "";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
-
 using Key = std::pair<std::string, std::string>;  // (task, variant)
-
-// the per-elite task scores of a run's archive
-std::vector<double> elite_scores(const RunRecord& r) {
-  std::vector<double> s;
-  for (const auto& e : r.archive.elites) s.push_back(elite_task_score(r.config.task_kind(), e));
-  return s;
-}
 
 // the share of the space's cells an archive fills at all, in percent
 double coverage(const RunRecord& r, HandCodedSpace space) {
-  const auto best = best_score_per_cell(space, r.archive.elites, elite_scores(r));
+  const auto best = best_score_per_cell(space, r.archive.elites, r.elite_scores);
   return 100 * coverage_curve(best, {-std::numeric_limits<double>::infinity()})[0];
 }
 
@@ -123,7 +108,7 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
         finals[key][m.name].push_back(v);
         // appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "literal" + std::string
         final_csv += ',';
-        final_csv += num(v, 10);
+        final_csv += table_number(v, 10);
       }
       final_csv += ',';
       final_csv += std::to_string(r->archive.elites.size()) + "\n";
@@ -146,8 +131,8 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
       for (const auto& m : kMetrics) {
         const auto& x = finals[{task, v}][m.name];
         const auto iqr = interquartile_range(x);
-        md << " | " << num(sample_median(x), 4) << " [" << num(iqr[0], 3) << ", " << num(iqr[1], 3)
-           << "]";
+        md << " | " << table_number(sample_median(x), 4) << " [" << table_number(iqr[0], 3) << ", "
+           << table_number(iqr[1], 3) << "]";
       }
       md << " |\n";
     }
@@ -178,14 +163,14 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
           const bool significant = adjusted[k] < kSignificance;
           stats_csv += task + "," + m.name + "," + pairs[k].first + "," + pairs[k].second + "," +
                        std::to_string(a.size()) + "," + std::to_string(b.size()) + "," +
-                       num(sample_median(a)) + "," + num(sample_median(b)) + "," + num(tests[k].w) +
-                       "," + num(tests[k].p) + "," + num(adjusted[k]) + "," +
-                       (significant ? "true" : "false") + "," +
+                       table_number(sample_median(a)) + "," + table_number(sample_median(b)) + "," +
+                       table_number(tests[k].w) + "," + table_number(tests[k].p) + "," +
+                       table_number(adjusted[k]) + "," + (significant ? "true" : "false") + "," +
                        (tests[k].exact ? "exact" : "normal") + "\n";
           md << "| " << m.label << " | " << pairs[k].first << " | " << pairs[k].second << " | "
-             << num(sample_median(a), 4) << " | " << num(sample_median(b), 4) << " | "
-             << num(tests[k].p, 3) << " | " << num(adjusted[k], 3) << (significant ? " *" : "")
-             << " |\n";
+             << table_number(sample_median(a), 4) << " | " << table_number(sample_median(b), 4)
+             << " | " << table_number(tests[k].p, 3) << " | " << table_number(adjusted[k], 3)
+             << (significant ? " *" : "") << " |\n";
           ++summary.comparisons;
         }
       }
@@ -224,8 +209,9 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
             }
             const auto ti = interquartile_range(t), ci = interquartile_range(c);
             text += std::to_string(g.front()->score_iterations[k]) + "," +
-                    num(sample_median(t), 10) + "," + num(ti[0], 10) + "," + num(ti[1], 10) + "," +
-                    num(sample_median(c), 10) + "," + num(ci[0], 10) + "," + num(ci[1], 10) + "\n";
+                    table_number(sample_median(t), 10) + "," + table_number(ti[0], 10) + "," +
+                    table_number(ti[1], 10) + "," + table_number(sample_median(c), 10) + "," +
+                    table_number(ci[0], 10) + "," + table_number(ci[1], 10) + "\n";
           }
           write_file_atomically(csv, text);
         }
@@ -248,14 +234,15 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
     // Fig. 2, 4, 5 from each group's first replication; Fig. 6 across replications
     for (const auto& v : variants) {
       const RunRecord& r = *groups[{task, v}].front();
-      const auto scores = elite_scores(r);
+      const auto& scores = r.elite_scores;
       bool projected = false;
       const RowMatrix plane = to_plane(r.archive.descriptors, &projected);
       const std::string csv = (data / ("archive-" + task + "-" + v + ".csv")).string();
       std::string text = "x,y,score,in_buffer\n";
       for (Eigen::Index i = 0; i < plane.rows(); ++i) {
-        text += num(plane(i, 0), 8) + "," + num(plane.cols() > 1 ? plane(i, 1) : 0.0, 8) + "," +
-                num(scores[i], 8) + "," + (r.archive.in_buffer[i] ? "1" : "0") + "\n";
+        text += table_number(plane(i, 0), 8) + "," +
+                table_number(plane.cols() > 1 ? plane(i, 1) : 0.0, 8) + "," +
+                table_number(scores[i], 8) + "," + (r.archive.in_buffer[i] ? "1" : "0") + "\n";
       }
       write_file_atomically(csv, text);
       const std::string png = (figures / ("fig2-" + task + "-" + v + "-archive.png")).string();
@@ -288,7 +275,7 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
           if (std::isnan(best[c])) continue;
           const auto p = nested_position(c);
           g += std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(c) + "," +
-               num(best[c], 8) + "\n";
+               table_number(best[c], 8) + "\n";
         }
         write_file_atomically(grid_csv, g);
         const std::string grid_png =
@@ -331,7 +318,7 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& v : variants) {
       for (const RunRecord* r : groups[{task, v}]) {
-        for (double s : elite_scores(*r)) {
+        for (double s : r->elite_scores) {
           lo = std::min(lo, s);
           hi = std::max(hi, s);
         }
@@ -354,7 +341,7 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
         std::vector<std::vector<double>> curves;
         for (const RunRecord* r : groups[{task, v}]) {
           curves.push_back(coverage_curve(
-              best_score_per_cell(space, r->archive.elites, elite_scores(*r)), thresholds));
+              best_score_per_cell(space, r->archive.elites, r->elite_scores), thresholds));
         }
         const std::string csv =
             (data / ("coverage-" + task + "-" + v + "-" + name + ".csv")).string();
@@ -363,8 +350,8 @@ AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::st
           std::vector<double> c;
           for (const auto& curve : curves) c.push_back(100 * curve[k]);
           const auto iqr = interquartile_range(c);
-          text += num(thresholds[k], 10) + "," + num(sample_median(c), 10) + "," + num(iqr[0], 10) +
-                  "," + num(iqr[1], 10) + "\n";
+          text += table_number(thresholds[k], 10) + "," + table_number(sample_median(c), 10) + "," +
+                  table_number(iqr[0], 10) + "," + table_number(iqr[1], 10) + "\n";
         }
         write_file_atomically(csv, text);
         script += std::string(colour == 1 ? "" : ", ") + gnuplot_quoted(csv) +

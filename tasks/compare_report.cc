@@ -1,7 +1,6 @@
 #include "tasks/compare_report.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -10,20 +9,14 @@
 #include "engine/mujoco_model.h"
 #include "tasks/atomic_file.h"
 #include "tasks/gnuplot.h"
+#include "tasks/table_number.h"
 
 namespace ruda {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double x, int digits = 6) {
-  if (std::isnan(x)) return "";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
-
-std::string dt_label(double dt) { return "dt" + num(dt, 6); }
+std::string dt_label(double dt) { return "dt" + table_number(dt, 6); }
 
 std::string controllers_csv(const TimestepComparison& t) {
   std::string csv =
@@ -42,17 +35,18 @@ std::string controllers_csv(const TimestepComparison& t) {
     auto pose = [](const EvaluationResult& r, double v) { return r.valid() ? v : NAN; };
     std::ostringstream row;
     row << i << ',' << status_name(a.status) << ',' << status_name(b.status) << ','
-        << num(pose(a, a.final_pose.x)) << ',' << num(pose(a, a.final_pose.y)) << ','
-        << num(pose(a, a.final_pose.yaw)) << ',' << num(pose(b, b.final_pose.x)) << ','
-        << num(pose(b, b.final_pose.y)) << ',' << num(pose(b, b.final_pose.yaw)) << ',';
+        << table_number(pose(a, a.final_pose.x)) << ',' << table_number(pose(a, a.final_pose.y))
+        << ',' << table_number(pose(a, a.final_pose.yaw)) << ','
+        << table_number(pose(b, b.final_pose.x)) << ',' << table_number(pose(b, b.final_pose.y))
+        << ',' << table_number(pose(b, b.final_pose.yaw)) << ',';
     if (c.both_valid) {
-      row << num(c.dx) << ',' << num(c.dy) << ',' << num(c.dyaw) << ',' << num(c.final_distance)
-          << ',' << num(c.trajectory_rms) << ',';
+      row << table_number(c.dx) << ',' << table_number(c.dy) << ',' << table_number(c.dyaw) << ','
+          << table_number(c.final_distance) << ',' << table_number(c.trajectory_rms) << ',';
     } else {
       row << ",,,,,";
     }
-    row << num(duty(a)) << ',' << num(duty(b)) << ','
-        << (c.both_valid ? num(c.duty_difference) : "") << ',' << c.same_cell[0] << ','
+    row << table_number(duty(a)) << ',' << table_number(duty(b)) << ','
+        << (c.both_valid ? table_number(c.duty_difference) : "") << ',' << c.same_cell[0] << ','
         << c.same_cell[1] << ',' << c.same_cell[2] << '\n';
     csv += row.str();
   }
@@ -68,32 +62,35 @@ std::string compare_summary(const CompareReport& r) {
     << ", " << r.threads << " threads, MuJoCo " << mujoco_version() << ", DART 6.12\n";
   for (const auto& t : r.timesteps) {
     const auto& c = t.stats;
-    s << "\n## timestep " << num(t.timestep) << " s\n\n"
+    s << "\n## timestep " << table_number(t.timestep) << " s\n\n"
       << "- valid: MuJoCo " << c.a.valid << ", DART " << c.b.valid << " of " << r.controllers
       << "\n"
-      << "- per controller (medians): final position " << num(c.median_final_distance, 3)
-      << " m apart, torso trajectory RMS " << num(c.median_trajectory_rms, 3) << " m, duty factor "
-      << num(c.median_duty_difference, 3) << " apart\n"
-      << "- same grid cell: navigation " << num(100 * c.same_cell_fraction[0], 3) << " %, forward "
-      << num(100 * c.same_cell_fraction[1], 3) << " %, halfroll "
-      << num(100 * c.same_cell_fraction[2], 3) << " %\n"
-      << "- over the set: mean distance travelled MuJoCo " << num(c.a.mean_distance, 3)
-      << " m, DART " << num(c.b.mean_distance, 3) << " m; mean duty factor "
-      << num(c.a.mean_duty, 3) << " vs " << num(c.b.mean_duty, 3) << "; KS statistic final x "
-      << num(c.overlap.ks_final_x, 3) << ", y " << num(c.overlap.ks_final_y, 3) << ", duty "
-      << num(c.overlap.ks_duty, 3) << "\n"
+      << "- per controller (medians): final position " << table_number(c.median_final_distance, 3)
+      << " m apart, torso trajectory RMS " << table_number(c.median_trajectory_rms, 3)
+      << " m, duty factor " << table_number(c.median_duty_difference, 3) << " apart\n"
+      << "- same grid cell: navigation " << table_number(100 * c.same_cell_fraction[0], 3)
+      << " %, forward " << table_number(100 * c.same_cell_fraction[1], 3) << " %, halfroll "
+      << table_number(100 * c.same_cell_fraction[2], 3) << " %\n"
+      << "- over the set: mean distance travelled MuJoCo " << table_number(c.a.mean_distance, 3)
+      << " m, DART " << table_number(c.b.mean_distance, 3) << " m; mean duty factor "
+      << table_number(c.a.mean_duty, 3) << " vs " << table_number(c.b.mean_duty, 3)
+      << "; KS statistic final x " << table_number(c.overlap.ks_final_x, 3) << ", y "
+      << table_number(c.overlap.ks_final_y, 3) << ", duty " << table_number(c.overlap.ks_duty, 3)
+      << "\n"
       << "- navigation grid (50 x 50): MuJoCo fills " << c.a.cells[0] << " cells, DART "
-      << c.b.cells[0] << ", overlap (Jaccard) " << num(c.overlap.cell_jaccard[0], 3) << "\n"
-      << "- speed: MuJoCo " << num(t.speed.mujoco_steps_per_s, 4) << " steps/s ("
-      << num(t.speed.mujoco_evals_per_s, 4) << " evals/s), DART "
-      << num(t.speed.dart_steps_per_s, 4) << " steps/s (" << num(t.speed.dart_evals_per_s, 4)
-      << " evals/s): MuJoCo/DART " << num(t.speed.ratio(), 3) << "\n"
+      << c.b.cells[0] << ", overlap (Jaccard) " << table_number(c.overlap.cell_jaccard[0], 3)
+      << "\n"
+      << "- speed: MuJoCo " << table_number(t.speed.mujoco_steps_per_s, 4) << " steps/s ("
+      << table_number(t.speed.mujoco_evals_per_s, 4) << " evals/s), DART "
+      << table_number(t.speed.dart_steps_per_s, 4) << " steps/s ("
+      << table_number(t.speed.dart_evals_per_s, 4) << " evals/s): MuJoCo/DART "
+      << table_number(t.speed.ratio(), 3) << "\n"
       << "- reference cases:\n";
     for (const auto& rc : t.reference) {
       s << "  - " << rc.name << " (" << rc.quantity
-        << "): " << (std::isnan(rc.expected) ? "" : "expected " + num(rc.expected) + ", ")
-        << "MuJoCo " << num(rc.mujoco) << ", DART " << num(rc.dart) << " " << rc.unit << " -> "
-        << (rc.passes ? "pass" : "FAIL") << " (" << rc.note << ")\n";
+        << "): " << (std::isnan(rc.expected) ? "" : "expected " + table_number(rc.expected) + ", ")
+        << "MuJoCo " << table_number(rc.mujoco) << ", DART " << table_number(rc.dart) << " "
+        << rc.unit << " -> " << (rc.passes ? "pass" : "FAIL") << " (" << rc.note << ")\n";
     }
   }
   return s.str();
@@ -125,9 +122,10 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
     nlohmann::json refs = nlohmann::json::array();
     for (const auto& c : t.reference) {
       refs.push_back(to_json(c));
-      reference += num(t.timestep) + "," + c.name + "," + c.quantity + "," + c.unit + "," +
-                   num(c.expected) + "," + num(c.mujoco) + "," + num(c.dart) + "," +
-                   num(c.tolerance) + "," + (c.passes ? "true" : "false") + "\n";
+      reference += table_number(t.timestep) + "," + c.name + "," + c.quantity + "," + c.unit + "," +
+                   table_number(c.expected) + "," + table_number(c.mujoco) + "," +
+                   table_number(c.dart) + "," + table_number(c.tolerance) + "," +
+                   (c.passes ? "true" : "false") + "\n";
     }
     j["timesteps"].push_back({{"timestep", t.timestep},
                               {"comparison", to_json(t.stats)},
@@ -141,15 +139,17 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
     using Named = std::pair<const char*, const Distribution*>;
     for (const auto& [engine, d] :
          std::initializer_list<Named>{{"mujoco", &t.stats.a}, {"dart", &t.stats.b}}) {
-      distributions += num(t.timestep) + "," + engine + "," + std::to_string(d->valid) + "," +
-                       num(d->mean_x) + "," + num(d->mean_y) + "," + num(d->std_x) + "," +
-                       num(d->std_y) + "," + num(d->mean_distance) + "," + num(d->mean_duty) + "," +
+      distributions += table_number(t.timestep) + "," + engine + "," + std::to_string(d->valid) +
+                       "," + table_number(d->mean_x) + "," + table_number(d->mean_y) + "," +
+                       table_number(d->std_x) + "," + table_number(d->std_y) + "," +
+                       table_number(d->mean_distance) + "," + table_number(d->mean_duty) + "," +
                        std::to_string(d->cells[0]) + "," + std::to_string(d->cells[1]) + "," +
                        std::to_string(d->cells[2]) + "\n";
     }
-    speed += num(t.timestep) + "," + num(t.speed.mujoco_steps_per_s) + "," +
-             num(t.speed.dart_steps_per_s) + "," + num(t.speed.ratio()) + "," +
-             num(t.speed.mujoco_evals_per_s) + "," + num(t.speed.dart_evals_per_s) + "\n";
+    speed += table_number(t.timestep) + "," + table_number(t.speed.mujoco_steps_per_s) + "," +
+             table_number(t.speed.dart_steps_per_s) + "," + table_number(t.speed.ratio()) + "," +
+             table_number(t.speed.mujoco_evals_per_s) + "," +
+             table_number(t.speed.dart_evals_per_s) + "\n";
     put("controllers-" + label + ".csv", controllers_csv(t));
 
     // the plots, written under temporary names and renamed once gnuplot succeeds
@@ -161,7 +161,7 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
                           : 1;
     script += "set output " + gnuplot_quoted(output_for(positions)) +
               "\nset title 'final torso positions, " + std::to_string(r.controllers) +
-              " controllers, dt " + num(t.timestep) +
+              " controllers, dt " + table_number(t.timestep) +
               " s'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nset grid\n" +
               "plot '" + data + "' every ::1 using 4:5 with points pt 7 ps 0.7 title 'MuJoCo', '" +
               data + "' every ::1 using 7:8 with points pt 6 ps 0.9 title 'DART'\n" +

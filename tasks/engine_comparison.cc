@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/convergence.h"
+#include "engine/orientation.h"
 #include "engine/throughput.h"
 
 namespace ruda {
@@ -19,8 +20,6 @@ long bin(double x, double lo, double hi, int n) {
   if (!(x >= lo && x <= hi)) return -1;
   return std::min<long>(n - 1, static_cast<long>((x - lo) / (hi - lo) * n));
 }
-
-double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
 double mean_duty(const EvaluationResult& r) {
   double s = 0;
@@ -98,7 +97,7 @@ ControllerComparison compare_controller(const EvaluationResult& a, const Evaluat
   if (!c.both_valid) return c;
   c.dx = b.final_pose.x - a.final_pose.x;
   c.dy = b.final_pose.y - a.final_pose.y;
-  c.dyaw = wrap(b.final_pose.yaw - a.final_pose.yaw);
+  c.dyaw = wrap_angle(b.final_pose.yaw - a.final_pose.yaw);
   c.final_distance = std::hypot(c.dx, c.dy);
   // torso x y z are streams 12, 13, 14
   double sum = 0;

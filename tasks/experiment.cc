@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -253,14 +252,7 @@ void Experiment::finish() {
 }
 
 std::string default_run_folder(const RunConfig& c) {
-  std::time_t t = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-  std::string base =
-      "results/" + c.task + "-" + c.variant + "-s" + std::to_string(c.seed) + "-" + stamp;
-  std::string name = base;
-  for (int k = 2; fs::exists(name); ++k) name = base + "-" + std::to_string(k);
-  return name;
+  return timestamped_folder(c.task + "-" + c.variant + "-s" + std::to_string(c.seed));
 }
 
 }  // namespace ruda

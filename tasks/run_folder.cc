@@ -1,6 +1,7 @@
 #include "tasks/run_folder.h"
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <initializer_list>
 #include <set>
@@ -48,6 +49,17 @@ const std::string& progress_header() {
       "train_loss,validation_loss,encoder_epochs,relevant,buffer_size,task_score,"
       "container_score,evals_per_s,seconds,evaluation_seconds,archive_seconds,encoder_seconds\n";
   return h;
+}
+
+std::string timestamped_folder(const std::string& name) {
+  std::time_t t = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  std::string base = "results/" + name + "-";
+  base += stamp;
+  std::string folder = base;
+  for (int k = 2; std::filesystem::exists(folder); ++k) folder = base + "-" + std::to_string(k);
+  return folder;
 }
 
 void write_run_file(const std::string& dir, const std::string& name, const std::string& text) {

@@ -40,6 +40,9 @@ struct ArchiveRecords {
 // missing or inconsistent (no archive/ at all: the run has not finished)
 ArchiveRecords read_archive_folder(const std::string& dir);
 
+// results/NAME-YYYYmmdd-HHMMSS (local time), with -2, -3, ... appended while that exists
+std::string timestamped_folder(const std::string& name);
+
 // writes text to dir/name atomically
 void write_run_file(const std::string& dir, const std::string& name, const std::string& text);
 

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tasks/downstream_task.h"
+
 namespace ruda {
 namespace {
 
@@ -74,6 +76,9 @@ RunRecord read_run_record(const std::string& dir) {
     }
   }
   r.archive = read_archive_folder(dir);
+  for (const auto& e : r.archive.elites) {
+    r.elite_scores.push_back(elite_task_score(r.config.task_kind(), e));
+  }
   return r;
 }
 

@@ -19,10 +19,12 @@ struct RunRecord {
   std::vector<double> task_scores, container_scores;
   double final_task_score = 0, final_container_score = 0;
   ArchiveRecords archive;
+  std::vector<double> elite_scores;  // (elites) the task's score of each (elite_task_score)
 };
 
-// reads dir's config.json, progress.csv, summary.json and archive/; throws std::runtime_error
-// naming the file that is missing or malformed (an unfinished run has no summary.json)
+// reads dir's config.json, progress.csv, summary.json and archive/, and scores the elites; throws
+// std::runtime_error naming the file that is missing or malformed (an unfinished run has no
+// summary.json)
 RunRecord read_run_record(const std::string& dir);
 
 }  // namespace ruda

@@ -1,6 +1,5 @@
 // ruda compare: the same controllers on MuJoCo and on DART, and a report of how they differ.
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +9,7 @@
 #include "tasks/compare_report.h"
 #include "tasks/elite_selection.h"
 #include "tasks/run_config.h"
+#include "tasks/run_folder.h"
 #include "tools/commands.h"
 #include "tools/progress.h"
 
@@ -26,15 +26,6 @@ struct CompareCommandOptions {
   CLI::Option *random_opt = nullptr, *model_opt = nullptr;
 };
 
-std::string default_folder() {
-  std::time_t t = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-  std::string base = std::string("results/compare-") + stamp, name = base;
-  for (int k = 2; fs::exists(name); ++k) name = base + "-" + std::to_string(k);
-  return name;
-}
-
 int run_compare(CompareCommandOptions& o) {
   // checked arguments: one source of controllers, an output that holds nothing yet
   const int sources = (o.random_opt->count() > 0) + !o.genome_file.empty() + !o.run.empty();
@@ -43,7 +34,7 @@ int run_compare(CompareCommandOptions& o) {
     throw std::invalid_argument("--model is not for --run: a run is compared on its own model");
   }
   if (o.random < 1) throw std::invalid_argument("--random must be at least 1");
-  const std::string dir = o.out.empty() ? default_folder() : o.out;
+  const std::string dir = o.out.empty() ? timestamped_folder("compare") : o.out;
   if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {
     throw std::runtime_error(dir + " exists and is not empty: choose another --out");
   }
