@@ -14,9 +14,26 @@ add_library(ruda_engine STATIC
   convergence.cc
   dart_evaluator.cc
   dart_loader.cc
+  make_evaluator.cc
+  mpi_messages.cc
+  mpi_session.cc
 )
 target_include_directories(ruda_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CONCURRENTQUEUE_INCLUDE_DIR})
 target_link_libraries(ruda_engine PUBLIC mujoco::mujoco OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# distributed evaluation over MPI (mpi_session.h), built when an MPI library is found: rank 0
+# coordinates, the other ranks evaluate. without it every process runs locally
+# (MPI's C interface, from C++: the deprecated C++ bindings are left out)
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(ruda_engine PRIVATE mpi_channel.cc mpi_evaluator.cc mpi_worker.cc)
+  target_link_libraries(ruda_engine PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(ruda_engine PUBLIC RUDA_HAVE_MPI)
+  message(STATUS "MPI ${MPI_CXX_VERSION}: building distributed evaluation")
+else()
+  message(STATUS "MPI not found: ruda runs on one machine only")
+endif()
 set_source_files_properties(mujoco_model.cc PROPERTIES COMPILE_DEFINITIONS "${RUDA_SOURCE_DIR_DEFINITION}")
 
 # offscreen rendering and video, a library of its own so the core engine links no GL: OSMesa

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "tasks/binary_io.h"
+#include "engine/binary_io.h"
 
 namespace ruda {
 namespace {

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "engine/controller.h"
+#include "engine/make_evaluator.h"
+#include "engine/mpi_session.h"
 #include "engine/random_genomes.h"
 #include "qd/conv_autoencoder.h"
 #include "tasks/atomic_file.h"
@@ -56,7 +58,7 @@ Experiment::Experiment(RunConfig config, std::string dir)
   config_.validate();
   if (config_.model.empty()) config_.model = default_model_path();
   model_ = load_model(config_.model);
-  evaluator_ = std::make_unique<BatchEvaluator>(model_.get(), config_.threads);
+  evaluator_ = make_evaluator(model_.get(), config_.model, config_.threads);
 
   // the task's fitness for the variants that have one; the hand-coded descriptor for HC
   FitnessFunction fitness = variant_has_fitness(variant_) ? qd_task_.fitness : FitnessFunction{};
@@ -235,6 +237,7 @@ void Experiment::finish() {
       {"simulation_evals_per_s", loop_->evaluations() / std::max(evaluation_s_, 1e-9)},
       {"wall_s", wall},
       {"threads", evaluator_->concurrency()},
+      {"mpi_ranks", mpi_world().size},
       {"ruda_version", RUDA_VERSION},
       {"mujoco_version", mujoco_version()},
   };

@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "engine/batch_evaluator.h"
+#include "engine/evaluator.h"
 #include "engine/mujoco_model.h"
 #include "qd/conv_autoencoder.h"
 #include "qd/qd_loop.h"
@@ -64,7 +64,7 @@ class Experiment {
   Variant variant_;
   QdTask qd_task_;
   ModelPtr model_;
-  std::unique_ptr<BatchEvaluator> evaluator_;
+  std::unique_ptr<Evaluator> evaluator_;  // local, or over MPI workers (make_evaluator.h)
   std::unique_ptr<HexapodScorer> scorer_;
   std::unique_ptr<DescriptorSource> source_;
   LearnedDescriptors* learned_ = nullptr;  // source_, when the variant learns

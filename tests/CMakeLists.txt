@@ -6,6 +6,7 @@ add_executable(engine_tests
   engine/controller_test.cc
   engine/episode_test.cc
   engine/genome_file_test.cc
+  engine/mpi_messages_test.cc
   engine/mujoco_model_test.cc
   engine/orientation_test.cc
   engine/replay_test.cc
@@ -112,6 +113,14 @@ set_tests_properties(cli.run_resume_needs_a_run_folder PROPERTIES
                      PASS_REGULAR_EXPRESSION "ruda: error: .*is not a run folder")
 add_test(NAME cli.run_unknown_variant COMMAND ${RUDA_BIN} run --variant nope)
 set_tests_properties(cli.run_unknown_variant PROPERTIES WILL_FAIL TRUE)
+# under mpirun, when MPI is built: 3 ranks equal a local run, faults end the job, sweeps
+if(MPIEXEC_EXECUTABLE)
+  foreach(mode equal faults sweep)
+    add_test(NAME cli.mpi_${mode}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/mpi_test.sh ${RUDA_BIN} ${mode})
+    set_tests_properties(cli.mpi_${mode} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
 add_test(NAME cli.run_killed_and_resumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN})
 set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 600)

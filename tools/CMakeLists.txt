@@ -5,6 +5,7 @@ add_executable(ruda
   compare_command.cc
   bench_command.cc
   eval_command.cc
+  mpi_bench.cc
   progress.cc
   render_command.cc
   run_command.cc

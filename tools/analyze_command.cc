@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "engine/mpi_session.h"
 #include "tasks/analysis.h"
 #include "tasks/run_config.h"
 #include "tools/commands.h"
@@ -57,6 +58,44 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
+// `ruda run ARGS...` in this process, its output into log: under MPI, where a child process
+// could not join the job, the runs go one at a time through rank 0, each over every worker.
+// returns the run's exit code; an MPI failure is thrown on, since it ends the job
+int run_in_process(const std::vector<std::string>& args, const std::string& log) {
+  CLI::App app;
+  CommandAction action = add_run_command(app);
+  std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 parses from the back
+  app.parse(reversed);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + log);
+  const int saved_out = dup(STDOUT_FILENO), saved_err = dup(STDERR_FILENO);
+  dup2(fd, STDOUT_FILENO);
+  dup2(fd, STDERR_FILENO);
+  close(fd);
+  auto restore = [&] {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    dup2(saved_out, STDOUT_FILENO);
+    dup2(saved_err, STDERR_FILENO);
+    close(saved_out);
+    close(saved_err);
+  };
+  int code = 1;
+  try {
+    code = action();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ruda: error: %s\n", e.what());
+    if (mpi_work_outstanding()) {
+      restore();
+      throw;
+    }
+  }
+  restore();
+  return code;
+}
+
 int run_sweep(const SweepOptions& o) {
   // checked arguments: names and the configuration file before any run starts
   for (const auto& t : o.tasks) parse_task(t);
@@ -101,6 +140,28 @@ int run_sweep(const SweepOptions& o) {
             {args, (out / "logs" / (fs::path(dir).filename().string() + ".log")).string()});
       }
     }
+  }
+
+  if (mpi_has_workers()) {
+    std::printf("sweep: %zu runs, %zu to do, one at a time over %d MPI ranks\n", dirs.size(),
+                jobs.size(), mpi_world().size);
+    std::fflush(stdout);
+    Progress progress("sweep", static_cast<double>(jobs.size()), "runs");
+    int failed = 0;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const int code = run_in_process(jobs[i].args, jobs[i].log);
+      if (code == 130) {
+        throw std::runtime_error("sweep interrupted: run it again to resume");
+      }
+      if (code != 0) ++failed;
+      progress.update(static_cast<double>(i + 1));
+    }
+    if (failed) {
+      throw std::runtime_error(std::to_string(failed) + " run(s) failed: see " +
+                               (out / "logs").string() + "; run the sweep again to resume them");
+    }
+    const std::string analysis = (out / "analysis").string();
+    return print_analysis(analyze_runs(dirs, analysis), analysis);
   }
 
   // at most --jobs runs at a time
@@ -155,10 +216,13 @@ CommandAction add_sweep_command(CLI::App& app) {
   sub->add_option("--variants", o->variants, "variants")->delimiter(',')->capture_default_str();
   sub->add_option("--seeds", o->seeds, "seeds")->delimiter(',')->capture_default_str();
   sub->add_option("--iterations", o->iterations, "iterations per run")->capture_default_str();
-  sub->add_option("--jobs", o->jobs, "runs at a time (threads are shared among them)")
+  sub->add_option("--jobs", o->jobs,
+                  "runs at a time (threads are shared among them); under MPI runs go one at a "
+                  "time, each over every rank")
       ->capture_default_str();
   sub->add_option("--config", o->config, "a run configuration applied to every run");
   sub->add_option("--out", o->out, "sweep folder: runs/ and analysis/ (default results/sweep)");
+  add_mpi_timeout_option(sub);
   return [o] { return run_sweep(*o); };
 }
 

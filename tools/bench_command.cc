@@ -7,11 +7,13 @@
 #include <thread>
 
 #include "engine/convergence.h"
+#include "engine/mpi_session.h"
 #include "engine/mujoco_model.h"
 #include "engine/throughput.h"
 #include "tasks/qd_benchmark.h"
 #include "tasks/render_benchmark.h"
 #include "tools/commands.h"
+#include "tools/mpi_bench.h"
 #include "tools/progress.h"
 
 namespace ruda {
@@ -27,6 +29,9 @@ struct BenchOptions {
   bool testspeed = false;
   bool qd = false;
   bool render = false;
+  bool mpi = false, mpi_round = false;
+  std::vector<int> ranks = {1, 2, 3};
+  int rounds = 3;
   int frames = 60;
   int clip_runs = 3;
   int archive_size = 5000;
@@ -267,8 +272,28 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_option("--reference", o->reference, "reference timestep (s)")
       ->check(CLI::Range(1e-5, 0.1))
       ->capture_default_str();
+  sub->add_flag("--mpi", o->mpi,
+                "evaluations/s locally and under mpirun with --ranks ranks on the same cores, "
+                "and the MPI traffic per evaluation");
+  sub->add_option("--ranks", o->ranks, "MPI ranks to measure with --mpi")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  sub->add_option("--rounds", o->rounds, "alternating rounds of the --mpi benchmark")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  // one measurement of --mpi, in a process of its own (under mpirun or not)
+  sub->add_flag("--mpi-round", o->mpi_round)->group("");
+  add_mpi_timeout_option(sub);
   return [o] {
+    const MpiBenchOptions mpi{o->model, o->threads, o->seconds, o->seed,
+                              o->json,  o->ranks,   o->rounds};
+    if (o->mpi && !mpi_has_workers()) return run_mpi_bench(mpi);
     ModelPtr m = load_model(o->model);
+    if (o->mpi_round || o->mpi) return run_mpi_bench_round(mpi, m.get());
+    if (mpi_has_workers()) {
+      throw std::runtime_error("under mpirun, ruda bench measures only --mpi");
+    }
     if (o->qd) return run_qd(*o, m.get());
     if (o->render) return run_render(*o, m.get());
     return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());

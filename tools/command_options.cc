@@ -1,3 +1,6 @@
+#include <cmath>
+
+#include "engine/mpi_session.h"
 #include "engine/mujoco_model.h"
 #include "tools/commands.h"
 
@@ -13,6 +16,23 @@ void add_threads_option(CLI::App* sub, int& threads) {
   sub->add_option("--threads", threads, "simulation threads (0: one per core)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+}
+
+}  // namespace ruda
+
+namespace ruda {
+
+void add_mpi_timeout_option(CLI::App* sub) {
+  sub->add_option_function<double>(
+      "--mpi-timeout",
+      [](const double& s) {
+        if (!(s > 0) || !std::isfinite(s)) {
+          throw CLI::ValidationError("--mpi-timeout", "must be a positive number of seconds");
+        }
+        mpi_set_timeout(s);
+      },
+      "under MPI: seconds a worker holding genomes may stay silent before the job ends "
+      "(default 120)");
 }
 
 }  // namespace ruda

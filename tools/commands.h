@@ -27,4 +27,7 @@ void add_model_option(CLI::App* sub, std::string& path);
 // --threads T, 0 meaning every core
 void add_threads_option(CLI::App* sub, int& threads);
 
+// --mpi-timeout S: how long a silent MPI worker holding genomes is waited for (mpi_session.h)
+void add_mpi_timeout_option(CLI::App* sub);
+
 }  // namespace ruda

@@ -1,9 +1,42 @@
 // ruda: batch MuJoCo simulation and quality-diversity experiments on a hexapod.
+//
+// Under mpirun or srun, rank 0 runs the command and every other rank serves it evaluations
+// (engine/mpi_worker.h); `run`, `sweep` and `bench --mpi` use them, other commands refuse.
 #include <cstdio>
 #include <exception>
 #include <map>
 
+#include "engine/mpi_session.h"
+#ifdef RUDA_HAVE_MPI
+#include "engine/mpi_worker.h"
+#endif
 #include "tools/commands.h"
+
+namespace {
+
+// the --threads a worker rank uses: the command's own, 0 (every core it may use) if not given
+int worker_threads(CLI::App* sub) {
+  const CLI::Option* threads = sub->get_option_no_throw("--threads");
+  return threads && threads->count() ? threads->as<int>() : 0;
+}
+
+int serve_as_worker(CLI::App* sub) {
+  try {
+#ifdef RUDA_HAVE_MPI
+    ruda::serve_mpi_worker(worker_threads(sub));
+#else
+    static_cast<void>(sub);  // never here: without MPI every process is rank 0
+#endif
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ruda: error: MPI rank %d on %s: %s\n", ruda::mpi_world().rank,
+                 ruda::mpi_world().host.c_str(), e.what());
+    ruda::mpi_abort(1);
+  }
+  ruda::mpi_finish();
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"ruda: MuJoCo batch simulation and Quality-Diversity (RUDA, AURORA) on a hexapod"};
@@ -20,19 +53,33 @@ int main(int argc, char** argv) {
   add(ruda::add_analyze_command(app));
   add(ruda::add_sweep_command(app));
 
+  // every rank parses the same command line, so a mistake is reported before MPI starts
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
 
+  int code = 1;
   try {
+    ruda::mpi_start(&argc, &argv);
     for (auto& [sub, action] : actions) {
-      if (sub->parsed()) return action();
+      if (!sub->parsed()) continue;
+      const std::string name = sub->get_name();
+      if (ruda::mpi_world().size > 1 && name != "run" && name != "sweep" && name != "bench") {
+        throw std::runtime_error("ruda " + name +
+                                 " does not use MPI: start it without mpirun or srun");
+      }
+      if (ruda::mpi_world().rank != 0) return serve_as_worker(sub);
+      code = action();
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "ruda: error: %s\n", e.what());
-    return 1;
+    // said once, by rank 0, when every rank finds the same mistake
+    if (ruda::mpi_world().rank == 0) std::fprintf(stderr, "ruda: error: %s\n", e.what());
+    code = 1;
   }
-  return 1;
+  // workers still holding genomes (an error mid-batch) cannot be stopped politely
+  if (ruda::mpi_work_outstanding()) ruda::mpi_abort(code ? code : 1);
+  ruda::mpi_finish();
+  return code;
 }

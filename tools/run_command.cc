@@ -135,9 +135,14 @@ int run_experiment(const RunOptions& o) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   bool finished;
-  {
+  try {
     RunDisplay display;
     finished = experiment.run(std::ref(display), &g_stop);
+  } catch (const std::exception& e) {
+    // an MPI worker that stopped answering, a full disk: what was done up to the last
+    // checkpoint is kept
+    throw std::runtime_error(std::string(e.what()) +
+                             "; continue from the last checkpoint with: ruda run --resume " + dir);
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -178,6 +183,7 @@ CommandAction add_run_command(CLI::App& app) {
   o->threads_opt = sub->add_option("--threads", o->threads, "simulation threads (0: one per core)")
                        ->check(CLI::Range(0, 1024));
   o->model_opt = sub->add_option("--model", o->model, "MJCF model (default models/hexapod.xml)");
+  add_mpi_timeout_option(sub);
   sub->add_option("--out", o->out,
                   "run folder (default results/TASK-VARIANT-sSEED-DATE); must be new or empty");
   sub->add_option(

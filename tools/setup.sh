@@ -16,6 +16,7 @@ PACKAGES=(
   libosmesa6-dev liblodepng-dev ffmpeg
   libdart-dev libdart-external-ikfast-dev libdart-collision-ode-dev libdart-collision-bullet-dev
   gnuplot-nox
+  libopenmpi-dev openmpi-bin
   clang libomp-dev libclang-rt-dev clang-format ccache
 )
 

@@ -1,15 +1,13 @@
-// Little binary encoding for checkpoints: fixed-width little-endian values, length-prefixed
-// arrays, and a reader that refuses to read past the end.
+// Little binary encoding for checkpoints and MPI messages: fixed-width values in the machine's
+// byte order (little-endian on every target we build for), length-prefixed arrays, and a
+// reader that refuses to read past the end.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "qd/types.h"
 
 namespace ruda {
 
@@ -44,8 +42,9 @@ class BinaryWriter {
 
 class BinaryReader {
  public:
-  BinaryReader(const std::string& bytes, std::string source)
-      : bytes_(bytes), source_(std::move(source)) {}
+  // what names the bytes in errors: "SOURCE: corrupt WHAT (detail)"
+  BinaryReader(const std::string& bytes, std::string source, std::string what = "checkpoint")
+      : bytes_(bytes), source_(std::move(source)), what_(std::move(what)) {}
 
   template <typename T>
   T value() {
@@ -79,7 +78,7 @@ class BinaryReader {
   }
   std::size_t position() const { return pos_; }
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(source_ + ": corrupt checkpoint (" + what + ")");
+    throw std::runtime_error(source_ + ": corrupt " + what_ + " (" + what + ")");
   }
 
  private:
@@ -90,11 +89,11 @@ class BinaryReader {
     pos_ += n;
   }
   const std::string& bytes_;
-  std::string source_;
+  std::string source_, what_;
   std::size_t pos_ = 0;
 };
 
-// FNV-1a, 64 bits: detects truncated or damaged checkpoints
+// FNV-1a, 64 bits: detects truncated or damaged checkpoints, and differing model files
 inline std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   for (std::size_t i = 0; i < n; ++i) {
