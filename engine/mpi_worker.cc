@@ -72,15 +72,18 @@ class Worker {
       : threads_(threads > 0 ? threads : omp_get_max_threads()),
         name_("MPI rank " + std::to_string(mpi_world().rank)) {}
 
-  // MPI cannot wake a thread without spinning, so this one wakes when a result is finished or
-  // every 5 ms: rank 0 keeps a genome queued behind each thread, so a chunk waiting that long
-  // never leaves a thread idle, and each waking costs ~10 us of CPU
+  // MPI cannot wake a thread without spinning, so this one polls, and each waking costs ~10 us
+  // of CPU. while its threads have genomes it wakes when a result is finished (then looks for
+  // more genomes at once) or after 20 ms: rank 0 keeps a genome queued behind each thread, so a
+  // refill that waits for the next result leaves a thread idle for microseconds at most. with
+  // nothing to do it looks every millisecond, so that a new batch starts at once
   void serve() {
     for (;;) {
       if (team_) {
-        forward_results();
+        forward_results(outstanding_ > 0 ? std::chrono::milliseconds(20)
+                                         : std::chrono::milliseconds(1));
       } else {
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
       channel_.poll_sends();
       std::optional<IncomingMessage> m = channel_.receive(0);
@@ -94,9 +97,9 @@ class Worker {
   }
 
  private:
-  // sends what the team has finished, waiting up to 5 ms for a first result
-  void forward_results() {
-    std::optional<EvaluationResult> r = team_->results().pop(std::chrono::milliseconds(5));
+  // sends what the team has finished, waiting up to `wait` for a first result
+  void forward_results(std::chrono::milliseconds wait) {
+    std::optional<EvaluationResult> r = team_->results().pop(wait);
     if (!r) return;
     std::vector<EvaluationResult> done;
     done.push_back(std::move(*r));
