@@ -36,6 +36,13 @@ if(RUDA_SANITIZE)
   endif()
 endif()
 
+# fuzzing (tools/test.sh's fuzz stage, clang only): every object gets libFuzzer's coverage
+# instrumentation; the fuzz targets in tests/fuzz link libFuzzer itself
+option(RUDA_FUZZ "build the fuzz targets for libFuzzer (clang)" OFF)
+if(RUDA_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

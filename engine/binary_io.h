@@ -67,6 +67,11 @@ class BinaryReader {
   template <typename M>
   M matrix() {
     const auto rows = value<std::int64_t>(), cols = value<std::int64_t>();
+    // a vector or fixed-size type holds only its own shape (Eigen would assert, or worse)
+    if ((M::RowsAtCompileTime != -1 && rows != M::RowsAtCompileTime) ||
+        (M::ColsAtCompileTime != -1 && cols != M::ColsAtCompileTime)) {
+      fail("a matrix of the wrong shape");
+    }
     if (rows < 0 || cols < 0 ||
         (cols > 0 && static_cast<std::uint64_t>(rows) >
                          (bytes_.size() - pos_) / sizeof(typename M::Scalar) / cols)) {

@@ -1,6 +1,7 @@
 #include "engine/controller.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace ruda {
@@ -41,6 +42,18 @@ bool genome_is_valid(std::span<const double> genome, std::string* why) {
   for (size_t i = 0; i < genome.size(); ++i) {
     if (!std::isfinite(genome[i])) {
       if (why) *why = "genome value " + std::to_string(i) + " is not finite";
+      return false;
+    }
+    // the search space: variation never leaves it, so a value outside is a damaged or foreign
+    // genome, not a controller of this robot
+    if (genome[i] < kGenomeLower || genome[i] > kGenomeUpper) {
+      if (why) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", genome[i]);
+        *why = "genome value " + std::to_string(i) + " is " + value + ", outside the bounds [" +
+               std::to_string(static_cast<int>(kGenomeLower)) + ", " +
+               std::to_string(static_cast<int>(kGenomeUpper)) + "]";
+      }
       return false;
     }
   }

@@ -35,7 +35,8 @@ using ControllerOutputs = std::array<double, kControllerOutputs>;
 // the network's raw outputs, each in (-1, 1); genome must hold kGenomeSize values
 ControllerOutputs controller_forward(std::span<const double> genome, const ControllerInputs& in);
 
-// true when genome has kGenomeSize finite values; otherwise false with the reason in *why
+// true when genome has kGenomeSize finite values within [kGenomeLower, kGenomeUpper]; otherwise
+// false with the reason in *why
 bool genome_is_valid(std::span<const double> genome, std::string* why);
 
 }  // namespace ruda

@@ -97,10 +97,15 @@ NpyArray parse_npy(const std::string& bytes, const std::string& source) {
   std::string dim;
   std::size_t count = 1;
   while (std::getline(dims, dim, ',')) {
-    const auto digits = dim.find_first_not_of(' ');
-    if (digits == std::string::npos) continue;
-    if (dim.find_first_not_of("0123456789 ", digits) != std::string::npos) throw fail("shape");
-    a.shape.push_back(std::stoull(dim.substr(digits)));
+    const auto first = dim.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    const auto last = dim.find_last_not_of(' ');
+    const std::string digits = dim.substr(first, last - first + 1);
+    // digits only, and few enough that they cannot overflow before the check below
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 18) {
+      throw fail("shape");
+    }
+    a.shape.push_back(std::stoull(digits));
     count *= a.shape.back();
     // no dimension or count can exceed the file's bytes (this also stops overflow)
     if (a.shape.back() > bytes.size() || count > bytes.size()) throw fail("shape");

@@ -204,15 +204,21 @@ LoopConfig RunConfig::loop_config() const {
 }
 
 void read_config_file(const std::string& path, RunConfig& config) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read config file " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  parse_config_text(text.str(), path, config);
+}
+
+void parse_config_text(const std::string& text, const std::string& source, RunConfig& config) {
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::exception& e) {
-    throw std::invalid_argument(path + ": malformed JSON (" + e.what() + ")");
+    throw std::invalid_argument(source + ": malformed JSON (" + e.what() + ")");
   }
-  config.apply_json(j, path);
+  config.apply_json(j, source);
 }
 
 }  // namespace ruda

@@ -72,4 +72,7 @@ struct RunConfig {
 // reads a JSON config file onto `config`; throws std::invalid_argument or std::runtime_error
 void read_config_file(const std::string& path, RunConfig& config);
 
+// the same from JSON text; `source` names it in errors
+void parse_config_text(const std::string& text, const std::string& source, RunConfig& config);
+
 }  // namespace ruda

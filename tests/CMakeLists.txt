@@ -60,6 +60,7 @@ add_executable(tasks_tests
   tasks/hand_coded_grids_test.cc
   tasks/hexapod_scorer_test.cc
   tasks/navigation_resimulation_test.cc
+  tasks/numerical_faults_test.cc
   tasks/run_config_test.cc
   tasks/run_folder_test.cc
   tasks/statistics_test.cc
@@ -67,6 +68,24 @@ add_executable(tasks_tests
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
 gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# fuzz targets, one per reader of outside input (tests/fuzz): every build replays their corpora
+# (seeds, inputs the fuzzer found interesting, crash reproducers); with RUDA_FUZZ they are
+# libFuzzer binaries, which tools/fuzz.sh runs for a while in tools/test.sh's fuzz stage
+foreach(target config genome_file npy checkpoint run_folder mjcf)
+  if(RUDA_FUZZ)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cc)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    set(replay -runs=0)
+  else()
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cc fuzz/replay_main.cc)
+    set(replay "")
+  endif()
+  target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(fuzz_${target} PRIVATE ruda_tasks)
+  add_test(NAME fuzz.${target}.corpus
+           COMMAND fuzz_${target} ${replay} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+endforeach()
 
 # the command line: bad input gives a one-line error and a non-zero exit
 set(RUDA_BIN $<TARGET_FILE:ruda>)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the Release suite, the suite again under AddressSanitizer
-# and UndefinedBehaviorSanitizer, and the threaded suites (queue, batch evaluator, auto-encoder
-# training, QD loop) under ThreadSanitizer.
+# and UndefinedBehaviorSanitizer, the threaded suites (queue, batch evaluator, auto-encoder
+# training, QD loop) under ThreadSanitizer, and a short fuzzing run of every input reader.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache: paths relative to the checkout, so clones in other folders share cached objects
@@ -41,4 +41,12 @@ archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | head -n 1)
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 suppressions=$PWD/tests/tsan.supp" \
   OMP_TOOL_LIBRARIES="$archer" \
   ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'ResultQueue|BatchEvaluator|ConvAutoEncoder|QdLoop'
+# every reader of outside input under libFuzzer, clang with ASan + UBSan, 30 s each (tools/fuzz.sh)
+stage "fuzzing (libFuzzer, clang + ASan + UBSan)"
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DRUDA_SANITIZE=address,undefined -DRUDA_FUZZ=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_DART=ON >/dev/null
+cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_genome_file fuzz_npy fuzz_checkpoint \
+  fuzz_run_folder fuzz_mjcf
+tools/fuzz.sh build-fuzz "${RUDA_FUZZ_SECONDS:-30}"
 stage "done"

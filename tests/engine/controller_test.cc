@@ -72,7 +72,7 @@ TEST(ControllerTest, RandomGenomesAreWithinBoundsAndReproducible) {
   }
 }
 
-TEST(ControllerTest, RejectsGenomesOfWrongLengthOrWithNaN) {
+TEST(ControllerTest, RejectsGenomesOfWrongLengthWithNaNOrOutOfBounds) {
   std::string why;
   EXPECT_FALSE(genome_is_valid(Genome(307, 0.0), &why));
   EXPECT_EQ(why, "genome has 307 values, expected 308");
@@ -80,7 +80,14 @@ TEST(ControllerTest, RejectsGenomesOfWrongLengthOrWithNaN) {
   g[11] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(genome_is_valid(g, &why));
   EXPECT_EQ(why, "genome value 11 is not finite");
+  g[11] = 1e300;
+  EXPECT_FALSE(genome_is_valid(g, &why));
+  EXPECT_EQ(why, "genome value 11 is 1e+300, outside the bounds [-1, 1]");
+  g[11] = -1.0000001;
+  EXPECT_FALSE(genome_is_valid(g, &why));
   g[11] = 0.3;
+  g[0] = kGenomeLower;
+  g[1] = kGenomeUpper;
   EXPECT_TRUE(genome_is_valid(g, &why));
 }
 

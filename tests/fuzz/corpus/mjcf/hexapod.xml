@@ -1,0 +1,172 @@
+<!-- Hexapod modelled on the pexod robot (URDF hexapod_v2): dimensions, masses and
+     limits from shared/reference/facts.md; timestep and solver from the study in
+     models/README.md. Legs are numbered 0..5 clockwise from the front right. -->
+<mujoco model="hexapod">
+  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>
+  <option timestep="0.005" integrator="Euler" solver="Newton" iterations="50" tolerance="1e-8"/>
+  <size nconmax="64" njmax="384"/>
+
+  <visual>
+    <global offwidth="1280" offheight="720"/>
+    <quality shadowsize="2048"/>
+  </visual>
+
+  <default>
+    <!-- servo: kp with joint damping gives a first-order tracking rate kp/damping of about
+         21 1/s, as the lab's DART servos; forcerange is the 4 N·m effort limit -->
+    <joint type="hinge" range="-1.5708 1.5708" damping="0.38" armature="0.002"/>
+    <position kp="8" ctrlrange="-1.5708 1.5708" forcerange="-4 4"/>
+    <default class="hip"><joint axis="0 0 1"/></default>
+    <default class="knee"><joint axis="0 1 0"/></default>
+    <default class="ankle"><joint axis="0 -1 0"/></default>
+    <!-- only robot-floor contacts: robot geoms have conaffinity 0, the floor contype 0 -->
+    <geom contype="1" conaffinity="0" friction="1 0.005 0.0001"/>
+    <default class="visual"><geom contype="0" conaffinity="0" group="1" rgba="0.25 0.3 0.35 1"/></default>
+    <default class="limb"><geom group="3" rgba="0.8 0.4 0.2 0.4"/></default>
+    <default class="foot"><geom type="sphere" size="0.025" rgba="0.1 0.1 0.1 1"/></default>
+  </default>
+
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.82 0.78" rgb2="0.68 0.68 0.64" width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="2 2" texuniform="true" reflectance="0.05"/>
+  </asset>
+
+  <worldbody>
+    <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="50 50 0.1" material="grid" contype="0" conaffinity="1"/>
+    <body name="torso" pos="0 0 0.15">
+      <inertial pos="0 0 0" mass="0.6791" diaginertia="0.00195383 0.00304169 0.00479586"/>
+      <joint name="root" type="free" damping="0" armature="0" limited="false"/>
+      <geom name="torso" type="box" size="0.114 0.0905 0.021" rgba="0.2 0.45 0.75 1"/>
+      <body name="coxa_0" pos="0.093 -0.053 0" euler="0 0 -0.7854">
+        <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
+        <joint name="hip_0" class="hip"/>
+        <geom class="visual" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <body name="femur_0" pos="0.056 0 0">
+          <inertial pos="0.04175 0 0" mass="0.1872" diaginertia="4.07162e-05 0.000121438 0.000136812"/>
+          <joint name="knee_0" class="knee"/>
+          <geom class="visual" type="box" size="0.04175 0.0212 0.01425" pos="0.04175 0 0"/>
+          <geom class="limb" type="capsule" fromto="0.01 0 0 0.071 0 0" size="0.0143"/>
+          <body name="tibia_0" pos="0.081 0 0">
+            <inertial pos="0.039 0 -0.032" mass="0.0911" diaginertia="0.00019465 0.00019465 1.02639e-05"/>
+            <joint name="ankle_0" class="ankle"/>
+            <geom class="visual" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.032"/>
+            <geom class="limb" type="capsule" fromto="0.039 0 0.035 0.039 0 -0.086" size="0.013"/>
+            <geom name="foot_0" class="foot" pos="0.039 0 -0.111"/>
+          </body>
+        </body>
+      </body>
+      <body name="coxa_1" pos="0 -0.075 0" euler="0 0 -1.5708">
+        <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
+        <joint name="hip_1" class="hip"/>
+        <geom class="visual" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <body name="femur_1" pos="0.056 0 0">
+          <inertial pos="0.04175 0 0" mass="0.1872" diaginertia="4.07162e-05 0.000121438 0.000136812"/>
+          <joint name="knee_1" class="knee"/>
+          <geom class="visual" type="box" size="0.04175 0.0212 0.01425" pos="0.04175 0 0"/>
+          <geom class="limb" type="capsule" fromto="0.01 0 0 0.071 0 0" size="0.0143"/>
+          <body name="tibia_1" pos="0.081 0 0">
+            <inertial pos="0.039 0 -0.032" mass="0.0911" diaginertia="0.00019465 0.00019465 1.02639e-05"/>
+            <joint name="ankle_1" class="ankle"/>
+            <geom class="visual" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.032"/>
+            <geom class="limb" type="capsule" fromto="0.039 0 0.035 0.039 0 -0.086" size="0.013"/>
+            <geom name="foot_1" class="foot" pos="0.039 0 -0.111"/>
+          </body>
+        </body>
+      </body>
+      <body name="coxa_2" pos="-0.093 -0.053 0" euler="0 0 -2.3562">
+        <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
+        <joint name="hip_2" class="hip"/>
+        <geom class="visual" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <body name="femur_2" pos="0.056 0 0">
+          <inertial pos="0.04175 0 0" mass="0.1872" diaginertia="4.07162e-05 0.000121438 0.000136812"/>
+          <joint name="knee_2" class="knee"/>
+          <geom class="visual" type="box" size="0.04175 0.0212 0.01425" pos="0.04175 0 0"/>
+          <geom class="limb" type="capsule" fromto="0.01 0 0 0.071 0 0" size="0.0143"/>
+          <body name="tibia_2" pos="0.081 0 0">
+            <inertial pos="0.039 0 -0.032" mass="0.0911" diaginertia="0.00019465 0.00019465 1.02639e-05"/>
+            <joint name="ankle_2" class="ankle"/>
+            <geom class="visual" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.032"/>
+            <geom class="limb" type="capsule" fromto="0.039 0 0.035 0.039 0 -0.086" size="0.013"/>
+            <geom name="foot_2" class="foot" pos="0.039 0 -0.111"/>
+          </body>
+        </body>
+      </body>
+      <body name="coxa_3" pos="-0.093 0.053 0" euler="0 0 2.3562">
+        <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
+        <joint name="hip_3" class="hip"/>
+        <geom class="visual" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <body name="femur_3" pos="0.056 0 0">
+          <inertial pos="0.04175 0 0" mass="0.1872" diaginertia="4.07162e-05 0.000121438 0.000136812"/>
+          <joint name="knee_3" class="knee"/>
+          <geom class="visual" type="box" size="0.04175 0.0212 0.01425" pos="0.04175 0 0"/>
+          <geom class="limb" type="capsule" fromto="0.01 0 0 0.071 0 0" size="0.0143"/>
+          <body name="tibia_3" pos="0.081 0 0">
+            <inertial pos="0.039 0 -0.032" mass="0.0911" diaginertia="0.00019465 0.00019465 1.02639e-05"/>
+            <joint name="ankle_3" class="ankle"/>
+            <geom class="visual" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.032"/>
+            <geom class="limb" type="capsule" fromto="0.039 0 0.035 0.039 0 -0.086" size="0.013"/>
+            <geom name="foot_3" class="foot" pos="0.039 0 -0.111"/>
+          </body>
+        </body>
+      </body>
+      <body name="coxa_4" pos="0 0.075 0" euler="0 0 1.5708">
+        <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
+        <joint name="hip_4" class="hip"/>
+        <geom class="visual" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <body name="femur_4" pos="0.056 0 0">
+          <inertial pos="0.04175 0 0" mass="0.1872" diaginertia="4.07162e-05 0.000121438 0.000136812"/>
+          <joint name="knee_4" class="knee"/>
+          <geom class="visual" type="box" size="0.04175 0.0212 0.01425" pos="0.04175 0 0"/>
+          <geom class="limb" type="capsule" fromto="0.01 0 0 0.071 0 0" size="0.0143"/>
+          <body name="tibia_4" pos="0.081 0 0">
+            <inertial pos="0.039 0 -0.032" mass="0.0911" diaginertia="0.00019465 0.00019465 1.02639e-05"/>
+            <joint name="ankle_4" class="ankle"/>
+            <geom class="visual" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.032"/>
+            <geom class="limb" type="capsule" fromto="0.039 0 0.035 0.039 0 -0.086" size="0.013"/>
+            <geom name="foot_4" class="foot" pos="0.039 0 -0.111"/>
+          </body>
+        </body>
+      </body>
+      <body name="coxa_5" pos="0.093 0.053 0" euler="0 0 0.7854">
+        <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
+        <joint name="hip_5" class="hip"/>
+        <geom class="visual" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <body name="femur_5" pos="0.056 0 0">
+          <inertial pos="0.04175 0 0" mass="0.1872" diaginertia="4.07162e-05 0.000121438 0.000136812"/>
+          <joint name="knee_5" class="knee"/>
+          <geom class="visual" type="box" size="0.04175 0.0212 0.01425" pos="0.04175 0 0"/>
+          <geom class="limb" type="capsule" fromto="0.01 0 0 0.071 0 0" size="0.0143"/>
+          <body name="tibia_5" pos="0.081 0 0">
+            <inertial pos="0.039 0 -0.032" mass="0.0911" diaginertia="0.00019465 0.00019465 1.02639e-05"/>
+            <joint name="ankle_5" class="ankle"/>
+            <geom class="visual" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.032"/>
+            <geom class="limb" type="capsule" fromto="0.039 0 0.035 0.039 0 -0.086" size="0.013"/>
+            <geom name="foot_5" class="foot" pos="0.039 0 -0.111"/>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <actuator>
+    <position name="hip_0" joint="hip_0"/>
+    <position name="knee_0" joint="knee_0"/>
+    <position name="ankle_0" joint="ankle_0"/>
+    <position name="hip_1" joint="hip_1"/>
+    <position name="knee_1" joint="knee_1"/>
+    <position name="ankle_1" joint="ankle_1"/>
+    <position name="hip_2" joint="hip_2"/>
+    <position name="knee_2" joint="knee_2"/>
+    <position name="ankle_2" joint="ankle_2"/>
+    <position name="hip_3" joint="hip_3"/>
+    <position name="knee_3" joint="knee_3"/>
+    <position name="ankle_3" joint="ankle_3"/>
+    <position name="hip_4" joint="hip_4"/>
+    <position name="knee_4" joint="knee_4"/>
+    <position name="ankle_4" joint="ankle_4"/>
+    <position name="hip_5" joint="hip_5"/>
+    <position name="knee_5" joint="knee_5"/>
+    <position name="ankle_5" joint="ankle_5"/>
+  </actuator>
+</mujoco>

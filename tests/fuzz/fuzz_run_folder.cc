@@ -1,0 +1,69 @@
+// A run folder's archive/ (ruda render, analyze, compare --run): one of its files replaced by
+// the input, the others a consistent two-elite archive, so the fuzzer probes both each file's
+// parsing and the checks that the files agree with one another.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "tasks/npy.h"
+#include "tasks/run_folder.h"
+#include "tests/fuzz/fuzz_target.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ArchiveFile {
+  const char* name;
+  std::string bytes;
+};
+
+std::vector<ArchiveFile> consistent_archive() {
+  using ruda::npy_bytes;
+  std::vector<ArchiveFile> files = {
+      {"index.json", "{}\n"},
+      {"genomes.npy", npy_bytes(std::vector<double>(2 * 3, 0.25), {2, 3})},
+      {"descriptors.npy", npy_bytes(std::vector<double>{1, 2, 3, 4}, {2, 2})},
+      {"fitness.npy", npy_bytes(std::vector<double>{0.5, -1}, {2})},
+      {"observations.npy", npy_bytes(std::vector<double>(2 * 4, 0.0), {2, 4})},
+      {"ids.npy", npy_bytes(std::vector<std::int64_t>{0, 1}, {2})},
+      {"in_buffer.npy", npy_bytes(std::vector<std::uint8_t>{0, 1}, {2})},
+  };
+  for (const char* six :
+       {"final_pose.npy", "final_pose_initial.npy", "duty_factor.npy", "body_orientation.npy"}) {
+    files.push_back({six, npy_bytes(std::vector<double>(12, 0.1), {2, 6})});
+  }
+  return files;
+}
+
+void put(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;  // plain writes: speed
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::vector<ArchiveFile> files = consistent_archive();
+  static const fs::path dir = [] {
+    const fs::path d =
+        fs::temp_directory_path() / ("ruda-fuzz-run-folder-" + std::to_string(getpid()));
+    fs::create_directories(d / "archive");
+    for (const ArchiveFile& f : files) put(d / "archive" / f.name, f.bytes);
+    return d;
+  }();
+  if (size == 0) return 0;
+  const ArchiveFile& replaced = files[data[0] % files.size()];
+  put(dir / "archive" / replaced.name,
+      std::string(reinterpret_cast<const char*>(data) + 1, size - 1));
+  ruda::fuzz::expect_clean(data, size, [](const std::string&) {
+    const ruda::ArchiveRecords a = ruda::read_archive_folder(dir.string());
+    if (a.in_buffer.size() != a.elites.size() ||
+        static_cast<std::size_t>(a.descriptors.rows()) != a.elites.size()) {
+      std::abort();  // accepted files must agree
+    }
+  });
+  put(dir / "archive" / replaced.name, replaced.bytes);
+  return 0;
+}

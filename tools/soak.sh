@@ -1,0 +1,232 @@
+#!/usr/bin/env bash
+# Soak test of `ruda run`: one long forward/RUDA run, its memory and throughput sampled every few
+# seconds, stopped with SIGINT after M minutes (it writes a checkpoint), then judged:
+#   warm-up  until the archive first reaches 90 % of its target, or the first third of the run,
+#            whichever is later;
+#   memory   after warm-up, RSS (VmRSS) never above its value at the end of warm-up by more than
+#            10 % plus a slack (see SLACK_KB below);
+#   speed    the median evaluations/s of the last quarter after warm-up at least 0.85 x the
+#            median of the first quarter.
+# Writes into DIR: soak.csv (elapsed_s, rss_kb, hwm_kb, iteration, archive_size, evals_per_s),
+# checkpoints.txt (when run/checkpoint.bin was seen to change), config.json, the run folder run/
+# and ruda's own output in ruda.log. Prints a short report;
+# exit status 0 when it passes, 1 when it fails, 2 on a usage or set-up error. Needs no terminal.
+#
+#   tools/soak.sh [--minutes M] [--out DIR] [--ruda PATH] [--interval S]
+#     --minutes   length of the run (default 2, CI-sized; use 30 or more for a real soak)
+#     --out       a new or empty folder (default results/soak-YYYYmmdd-HHMMSS)
+#     --ruda      the binary (default build/ruda of this tree)
+#     --interval  seconds between samples (default: the run's length / 60, within 1 ... 10)
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")/.." && pwd)
+minutes=2
+out=""
+ruda="$here/build/ruda"
+interval=""
+usage() {
+  sed -n '/^#   tools\/soak.sh/,/^#     --interval/p' "$0" | sed 's/^# \{0,1\}//' >&2
+  exit 2
+}
+while [ $# -gt 0 ]; do
+  case $1 in
+    --minutes) minutes=${2:?}; shift 2 ;;
+    --out) out=${2:?}; shift 2 ;;
+    --ruda) ruda=${2:?}; shift 2 ;;
+    --interval) interval=${2:?}; shift 2 ;;
+    -h | --help) usage ;;
+    *) echo "soak: unknown argument '$1'" >&2; usage ;;
+  esac
+done
+[[ $minutes =~ ^[0-9]+([.][0-9]+)?$ ]] && awk -v m="$minutes" 'BEGIN { exit !(m > 0) }' ||
+  { echo "soak: --minutes must be a positive number, got '$minutes'" >&2; exit 2; }
+[ -x "$ruda" ] || { echo "soak: $ruda is not an executable (build it, or give --ruda)" >&2; exit 2; }
+command -v python3 > /dev/null || { echo "soak: python3 is needed to judge the run" >&2; exit 2; }
+duration=$(awk -v m="$minutes" 'BEGIN { printf "%d", m * 60 + 0.5 }')
+if [ -z "$interval" ]; then
+  interval=$(awk -v d="$duration" 'BEGIN { i = d / 60; if (i < 1) i = 1; if (i > 10) i = 10; printf "%g", i }')
+fi
+[ -n "$out" ] || out="results/soak-$(date +%Y%m%d-%H%M%S)"
+if [ -e "$out" ] && [ -n "$(ls -A "$out")" ]; then
+  echo "soak: $out exists and is not empty" >&2
+  exit 2
+fi
+mkdir -p "$out"
+
+# The archive's target and the batch are small so that the archive reaches its target within
+# the first minute on two cores (~90 evaluations/s: 32 per iteration, ~0.4 s each). alpha is the
+# paper's 5e-6 x 5000 / 200, so that size control acts at the pace it does at the paper's target.
+# The run is stopped long before its last iteration; checkpoints keep their default cadence.
+target=200
+cat > "$out/config.json" <<JSON
+{"task": "forward", "variant": "ruda", "iterations": 1000000, "batch_size": 32,
+ "target_size": $target, "alpha": 1.25e-4, "seed": 1}
+JSON
+
+# memory slack beyond the 10 %: 8 MiB for what swings while nothing leaks: the auto-encoder's
+# training buffers during an update (measured +12 MiB over ~160 MiB), the archive going above its
+# target between refills (an elite is ~8 KiB with its streams), the allocator's per-thread arenas.
+# Plus, when a periodic checkpoint (every 3 minutes by default) was written after warm-up, twice
+# the checkpoint's size: encoding one holds several copies of it at once (CheckpointData's copy
+# of the encoder state, the writer's string, its copy in encode_checkpoint), and glibc may keep
+# two of them mapped afterwards (measured: RSS 159 -> 201 MiB, VmHWM 240 MiB, after checkpoints
+# of 22 MB, back to 159 MiB later). So a 2-minute run catches a leak of ~200 KiB per iteration,
+# a 30-minute one ~10 KiB per iteration.
+SLACK_KB=8192
+
+"$ruda" run --config "$out/config.json" --out "$out/run" > "$out/ruda.log" 2>&1 < /dev/null &
+pid=$!
+# stopped early (an error, or ^C): let ruda write its checkpoint, then make sure it is gone
+stop_ruda() {
+  if kill -0 "$pid" 2> /dev/null; then
+    kill -INT "$pid" 2> /dev/null || true
+    for _ in $(seq 1 600); do kill -0 "$pid" 2> /dev/null || break; sleep 0.1; done
+    kill -9 "$pid" 2> /dev/null || true
+  fi
+}
+trap stop_ruda EXIT
+t0=$(date +%s.%N)
+elapsed() { awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
+echo "soak: $minutes min of ruda run (forward, ruda, target $target), pid $pid, sampled every" \
+  "${interval}s, into $out"
+
+progress="$out/run/progress.csv"
+echo "elapsed_s,rss_kb,hwm_kb,iteration,archive_size,evals_per_s" > "$out/soak.csv"
+: > "$out/checkpoints.txt"
+cols=""
+last_ckpt=""
+while :; do
+  e=$(elapsed)
+  awk -v e="$e" -v d="$duration" 'BEGIN { exit !(e >= d) }' && break
+  if ! kill -0 "$pid" 2> /dev/null; then
+    rc=0
+    wait "$pid" || rc=$?
+    echo "soak: FAIL: ruda ended by itself after ${e}s (exit $rc); the end of $out/ruda.log:" >&2
+    tail -n 5 "$out/ruda.log" >&2
+    exit 1
+  fi
+  rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
+  hwm=$(awk '/^VmHWM:/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
+  row=""
+  if [ -s "$progress" ]; then
+    if [ -z "$cols" ]; then
+      # the columns by name, from the header
+      cols=$(head -n 1 "$progress" | tr ',' '\n' |
+        awk '$0 == "iteration" { i = NR } $0 == "archive_size" { a = NR } $0 == "evals_per_s" { s = NR }
+             END { if (i && a && s) print i, a, s, NR }')
+      [ -n "$cols" ] || { echo "soak: $progress lacks iteration, archive_size or evals_per_s" >&2; exit 2; }
+    fi
+    # the last complete row: a line is complete when another follows it ('#end' closes the file)
+    row=$({ tail -c 8192 "$progress"; echo '#end'; } | awk -F, -v c="$cols" '
+      BEGIN { split(c, k, " ") }
+      NR > 1 && prev !~ /^iteration,/ && split(prev, f, ",") == k[4] { good = prev }
+      { prev = $0 }
+      END { if (good != "") { split(good, f, ","); print f[k[1]] "," f[k[2]] "," f[k[3]] } }')
+  fi
+  ckpt=$(stat -c '%Y %s' "$out/run/checkpoint.bin" 2> /dev/null || true)
+  if [ -n "$ckpt" ] && [ "$ckpt" != "$last_ckpt" ]; then
+    echo "$e ${ckpt#* }" >> "$out/checkpoints.txt"  # elapsed_s, bytes
+    last_ckpt=$ckpt
+  fi
+  if [ -n "$rss" ] && [ -n "$row" ]; then
+    echo "$e,$rss,$hwm,$row" >> "$out/soak.csv"
+  fi
+  sleep "$interval"
+done
+
+# stop: SIGINT, a checkpoint, status 130
+t_stop=$(date +%s.%N)
+kill -INT "$pid"
+rc=0
+for _ in $(seq 1 1200); do
+  kill -0 "$pid" 2> /dev/null || break
+  sleep 0.1
+done
+if kill -0 "$pid" 2> /dev/null; then
+  echo "soak: FAIL: ruda still running 120 s after SIGINT" >&2
+  exit 1
+fi
+wait "$pid" || rc=$?
+trap - EXIT
+stop_s=$(awk -v a="$t_stop" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+
+python3 - "$out" "$target" "$SLACK_KB" "$rc" "$stop_s" <<'PY'
+import csv, statistics, sys, os
+out, target, slack_kb, rc, stop_s = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(out, "soak.csv")))]
+failures = []
+if rc != 130:
+    failures.append(f"ruda exited with {rc} after SIGINT, expected 130")
+if not os.path.exists(os.path.join(out, "run", "checkpoint.bin")):
+    failures.append("no checkpoint.bin after SIGINT")
+if len(rows) < 8:
+    print(f"soak: FAIL: only {len(rows)} samples: run it longer")
+    sys.exit(1)
+total = rows[-1]["elapsed_s"]
+reached = next((r["elapsed_s"] for r in rows if r["archive_size"] >= 0.9 * target), None)
+warm = max(reached if reached is not None else total / 3, total / 3)
+post = [r for r in rows if r["elapsed_s"] >= warm]
+if reached is None:
+    failures.append(f"the archive never reached 90% of its target ({0.9 * target:.0f}); largest "
+                    f"{max(r['archive_size'] for r in rows):.0f}")
+if len(post) < 4:
+    failures.append(f"only {len(post)} samples after warm-up: run it longer")
+
+# memory
+peak_rss = max(r["rss_kb"] for r in rows)
+peak_hwm = max(r["hwm_kb"] for r in rows)
+rss_warm = post[0]["rss_kb"] if post else float("nan")
+rss_end = rows[-1]["rss_kb"]
+rss_max_post = max(r["rss_kb"] for r in post) if post else float("nan")
+checkpoints = [tuple(map(float, l.split())) for l in open(os.path.join(out, "checkpoints.txt"))]
+late = [size for t, size in checkpoints if t >= warm]
+if late:
+    slack_kb += 2 * max(late) / 1024
+limit = rss_warm * 1.10 + slack_kb
+if post and rss_max_post > limit:
+    failures.append(f"RSS grew after warm-up: {rss_max_post / 1024:.1f} MiB > "
+                    f"{rss_warm / 1024:.1f} MiB x 1.10 + {slack_kb / 1024:.0f} MiB")
+
+# throughput: every iteration of progress.csv in the first and last quarter after warm-up (the
+# samples say which iterations those are)
+progress = list(csv.DictReader(open(os.path.join(out, "run", "progress.csv"))))
+rate = {int(p["iteration"]): float(p["evals_per_s"]) for p in progress if p["evals_per_s"]}
+first = last = []
+if len(post) >= 4:
+    t_w, t_e = post[0]["elapsed_s"], post[-1]["elapsed_s"]
+    q = (t_e - t_w) / 4
+    def iterations(t_from, t_to):
+        inside = [r["iteration"] for r in post if t_from <= r["elapsed_s"] <= t_to]
+        return (int(min(inside)), int(max(inside))) if inside else (0, -1)
+    a, b = iterations(t_w, t_w + q)
+    c, d = iterations(t_e - q, t_e)
+    first = [v for i, v in rate.items() if a <= i <= b]
+    last = [v for i, v in rate.items() if c <= i <= d]
+m_first = statistics.median(first) if first else float("nan")
+m_last = statistics.median(last) if last else float("nan")
+if not first or not last:
+    failures.append("too few iterations after warm-up to compare throughput")
+elif m_last < 0.85 * m_first:
+    failures.append(f"throughput fell: median {m_last:.1f} evals/s in the last quarter < 0.85 x "
+                    f"{m_first:.1f} in the first quarter after warm-up")
+
+iters = int(rows[-1]["iteration"]) + 1
+print(f"soak: {total:.0f} s, {iters} iterations, {len(rows)} samples; archive target {target}, "
+      + (f"90% reached at {reached:.0f} s" if reached is not None else "90% never reached")
+      + f"; warm-up ends at {warm:.0f} s; archive at the end {rows[-1]['archive_size']:.0f}")
+print(f"  memory: peak RSS {peak_rss / 1024:.1f} MiB (VmHWM {peak_hwm / 1024:.1f} MiB); "
+      f"RSS at warm-up end {rss_warm / 1024:.1f} MiB, highest after {rss_max_post / 1024:.1f} MiB, "
+      f"at the end {rss_end / 1024:.1f} MiB (limit {limit / 1024:.1f} MiB: +10% +{slack_kb / 1024:.0f} MiB"
+      + (f", {len(late)} periodic checkpoint(s) after warm-up" if late else "") + ")")
+print(f"  throughput: median {m_first:.1f} evals/s over {len(first)} iterations of the first "
+      f"quarter after warm-up, {m_last:.1f} over {len(last)} of the last "
+      f"({m_last / m_first if m_first else float('nan'):.2f}x, at least 0.85x)")
+print(f"  stop: SIGINT, exit {rc} after {stop_s} s, checkpoint "
+      + ("written" if os.path.exists(os.path.join(out, "run", "checkpoint.bin")) else "MISSING"))
+low = min((r["archive_size"] for r in post), default=float("nan"))
+if post and low < 0.25 * target:
+    print(f"  warning: after warm-up the archive fell to {low:.0f} elites (target {target}): the run "
+          "stopped exercising a full archive (see threshold in run/progress.csv)")
+print("  verdict: " + ("PASS" if not failures else "FAIL: " + "; ".join(failures)))
+sys.exit(1 if failures else 0)
+PY
