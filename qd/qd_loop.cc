@@ -97,12 +97,15 @@ void QdLoop::insert(std::vector<Individual> individuals, IterationStats& stats) 
   stats.offspring_novelty_max = nov_max;
 }
 
-double QdLoop::mean_stretch() const {
-  double sum = 0;
-  for (Eigen::Index i = 0; i < archive_.descriptors().rows(); ++i) {
-    sum += archive_.metric().stretch(archive_.descriptors().row(i).transpose());
+double QdLoop::typical_stretch(const RowMatrix& points) const {
+  if (points.rows() == 0) return 1.0;
+  std::vector<double> stretch(static_cast<std::size_t>(points.rows()));
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    stretch[static_cast<std::size_t>(i)] = archive_.metric().stretch(points.row(i).transpose());
   }
-  return archive_.empty() ? 1.0 : sum / static_cast<double>(archive_.size());
+  auto mid = stretch.begin() + static_cast<std::ptrdiff_t>(stretch.size() / 2);
+  std::nth_element(stretch.begin(), mid, stretch.end());
+  return *mid;
 }
 
 void QdLoop::redescribe_and_refill() {
@@ -117,6 +120,9 @@ IterationStats QdLoop::step() {
 
   // variation and evaluation
   std::vector<Individual> fresh = evaluate(offspring(), stats);
+  // RUDA: this iteration's offspring, to measure how the buffer update moves the metric's scale
+  const bool solver_due = solver_ && iteration_ > 0 && iteration_ % task_period_ == 0;
+  const std::vector<Individual> probe = solver_due ? fresh : std::vector<Individual>{};
 
   // a learned source learns from the initial population before it can describe anything
   const bool update_due =
@@ -160,15 +166,22 @@ IterationStats QdLoop::step() {
   stats.archive_seconds += since(ta);
 
   // RUDA: the elites the task solver used become relevant
-  if (solver_ && iteration_ > 0 && iteration_ % task_period_ == 0 && !archive_.empty()) {
+  if (solver_due && !archive_.empty()) {
     ta = Clock::now();
     const std::vector<std::size_t> used = solver_->solve(archive_, rng_);
-    const double before = mean_stretch();
+    // the metric's scale moves with the buffer: keep the density size control has found, for
+    // the points the threshold decides on, the offspring (described as the archive is now).
+    // the median: an elite the solver keeps choosing ("with replacement") comes to sit on k
+    // copies of itself and its relevance to 1e12; over the elites, a mean made the threshold
+    // jump x8e11 in one step and a median, once the elites were mostly such, kept raising it
+    // until nothing could enter (both measured: the archive down to one elite)
+    const RowMatrix points =
+        probe.empty() ? RowMatrix(archive_.descriptors()) : source_.describe(pointers_to(probe));
+    const double before = typical_stretch(points);
     for (std::size_t slot : used) {
       buffer_->push(archive_.elite(slot), archive_.descriptors().row(slot).transpose());
     }
-    // the metric's scale moved with the buffer: keep the density size control has found
-    archive_.set_threshold(archive_.threshold() * mean_stretch() / before);
+    archive_.set_threshold(archive_.threshold() * typical_stretch(points) / before);
     stats.relevant = static_cast<int>(used.size());
     stats.archive_seconds += since(ta);
   }

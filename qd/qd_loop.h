@@ -10,8 +10,8 @@
 // rescaled by the change of the bounding-box rule between the old and the new descriptors (the
 // latent scale changes, the density size control has found should not), and the archive is
 // refilled. With relevance, the threshold is likewise multiplied by the ratio of the metric's
-// mean stretch over the elites after and before each buffer update. Every random draw comes from
-// one generator seeded once, in an order that does not depend on threads.
+// median stretch over the iteration's offspring after and before each buffer update. Every random
+// draw comes from one generator seeded once, in an order that does not depend on threads.
 #pragma once
 
 #include <chrono>
@@ -107,8 +107,8 @@ class QdLoop {
   std::vector<Individual> evaluate(const std::vector<Genome>& genomes, IterationStats& stats);
   void insert(std::vector<Individual> individuals, IterationStats& stats);
   std::vector<const Individual*> elite_pointers() const;
-  // the metric's mean stretch over the elites (1 when empty)
-  double mean_stretch() const;
+  // the median of the metric's stretch at points (1 when there are none)
+  double typical_stretch(const RowMatrix& points) const;
 
   LoopConfig config_;
   Scorer& scorer_;

@@ -11,13 +11,18 @@
 #include <stdexcept>
 
 namespace ruda {
+namespace {
+
+constexpr const char* kTemporaryMark = ".tmp-";
+
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   auto fail = [&](const char* what) {
     throw std::runtime_error(std::string("cannot write ") + path + ": " + what + " (" +
                              std::strerror(errno) + ")");
   };
-  std::string tmp = path + ".tmp-XXXXXX";
+  std::string tmp = path + kTemporaryMark + "XXXXXX";
   int fd = mkstemp(tmp.data());
   if (fd < 0) fail("cannot create a temporary file");
   size_t written = 0;
@@ -41,6 +46,23 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     std::remove(tmp.c_str());
     fail("rename failed");
   }
+}
+
+bool is_atomic_temporary(const std::string& filename) {
+  const std::size_t mark = filename.rfind(kTemporaryMark);
+  return mark != std::string::npos && mark > 0 && filename.size() == mark + 5 + 6;
+}
+
+int remove_atomic_temporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && is_atomic_temporary(entry.path().filename().string())) {
+      removed += fs::remove(entry.path(), ec) ? 1 : 0;
+    }
+  }
+  return removed;
 }
 
 }  // namespace ruda

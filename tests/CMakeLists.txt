@@ -140,6 +140,18 @@ if(MPIEXEC_EXECUTABLE)
     set_tests_properties(cli.mpi_${mode} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+# reliability: a campaign of SIGKILLs (during checkpoint writes too), SIGINT and SIGTERM, a
+# read-only output and a full disk (tests/tools/fault_injection_test.sh); a short soak with flat
+# memory and steady throughput (tools/soak.sh; alone, since it judges throughput)
+add_test(NAME cli.run_fault_injection
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_injection_test.sh ${RUDA_BIN})
+set_tests_properties(cli.run_fault_injection PROPERTIES TIMEOUT 900)
+if(NOT RUDA_SANITIZE)
+  add_test(NAME cli.soak
+           COMMAND bash -c "rm -rf \"$1\" && \"$0\" --minutes 1 --ruda \"$2\" --out \"$1\""
+                   ${CMAKE_SOURCE_DIR}/tools/soak.sh ${CMAKE_CURRENT_BINARY_DIR}/soak ${RUDA_BIN})
+  set_tests_properties(cli.soak PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+endif()
 add_test(NAME cli.run_killed_and_resumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN})
 set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 600)

@@ -2,6 +2,7 @@
 //
 // Under mpirun or srun, rank 0 runs the command and every other rank serves it evaluations
 // (engine/mpi_worker.h); `run`, `sweep` and `bench --mpi` use them, other commands refuse.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -39,6 +40,9 @@ int serve_as_worker(CLI::App* sub) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a file-size limit (ulimit -f) then fails the write with EFBIG, which is reported as an
+  // error like a full disk, instead of killing the process mid-write
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ruda: MuJoCo batch simulation and Quality-Diversity (RUDA, AURORA) on a hexapod"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("ruda ") + RUDA_VERSION);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "tasks/atomic_file.h"
 #include "tasks/experiment.h"
 #include "tools/commands.h"
 #include "tools/progress.h"
@@ -83,6 +84,13 @@ void prepare_folder(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir)) throw std::runtime_error(dir + " exists and is not a folder");
+    // a run killed while writing its first file leaves only a temporary: nothing to keep
+    bool only_temporaries = true;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      only_temporaries &=
+          entry.is_regular_file() && is_atomic_temporary(entry.path().filename().string());
+    }
+    if (only_temporaries) remove_atomic_temporaries(dir);
     if (!fs::is_empty(dir)) {
       throw std::runtime_error(dir +
                                " exists and is not empty (resume it with --resume, or "
@@ -102,9 +110,20 @@ int run_experiment(const RunOptions& o) {
   if (!o.resume.empty()) {
     dir = o.resume;
     const std::string saved = (fs::path(dir) / "config.json").string();
-    if (!fs::exists(saved)) throw std::runtime_error(dir + " is not a run folder (no config.json)");
+    if (!fs::exists(saved)) {
+      // only a temporary config.json: killed while starting, before anything worth keeping
+      const bool killed_starting = fs::is_directory(dir) && remove_atomic_temporaries(dir) > 0;
+      throw std::runtime_error(dir + " is not a run folder (no config.json" +
+                               (killed_starting ? ": it was killed while starting; start it "
+                                                  "again with --out " +
+                                                      dir + ")"
+                                                : ")"));
+    }
     read_config_file(saved, config);
     if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
+    // what a kill in the middle of a write left behind (a checkpoint's is ~20 MB)
+    remove_atomic_temporaries(dir);
+    remove_atomic_temporaries((fs::path(dir) / "archive").string());
     if (fs::exists(fs::path(dir) / "summary.json")) {
       std::printf("%s: finished already; nothing to do\n", dir.c_str());
       return 0;

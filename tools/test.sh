@@ -18,8 +18,9 @@ tools/setup.sh
 stage "tests (Release)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-# the MPI fault tests (killed and stopped ranks, 100 s under ASan) check process behaviour, which
-# the Release stage covers; the other MPI tests run the same code paths under the sanitizers
+# the MPI fault tests (killed and stopped ranks, 100 s under ASan) and the kill campaign check
+# process behaviour, which the Release stage covers; the code paths they take run under the
+# sanitizers in the other tests
 stage "tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
 # -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers;
 # without -DNDEBUG, so Eigen's and our assertions are checked too
@@ -28,7 +29,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'cli.mpi_faults'
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'cli.mpi_faults|cli.run_fault_injection'
 
 # gcc's libgomp is invisible to ThreadSanitizer; clang with LLVM's libomp and its Archer tool
 # tells TSan about OpenMP's synchronisation

@@ -130,5 +130,39 @@ TEST(QdLoopTest, RelevanceFillsTheBufferAndRedescribesItAfterEncoderUpdates) {
   EXPECT_GT(loop.archive().size(), 10u);
 }
 
+// the same single elite, every time: it soon sits on k copies of itself in the buffer
+class AlwaysTheSameElite : public TaskSolver {
+ public:
+  std::vector<std::size_t> solve(const Archive& a, Rng&) const override {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < a.size(); ++i) {
+      if (a.elite(i).id < a.elite(best).id) best = i;
+    }
+    return {best};
+  }
+};
+
+TEST(QdLoopTest, AnEliteOnKCopiesOfItselfDoesNotBlowUpTheThreshold) {
+  // its relevance is 1e12 (distance 0 to its k nearest members): a mean over the elites made
+  // the threshold jump by ~1e11 and the archive collapse to one elite
+  SyntheticScorer scorer;
+  scorer.use_fitness = false;
+  HandCodedDescriptors source(2);
+  RelevanceBuffer buffer(50);
+  RelevanceMetric metric(buffer, 3);
+  AlwaysTheSameElite solver;
+  QdLoop loop(synthetic_config(), scorer, source, metric);
+  loop.use_relevance(solver, buffer, 2);
+  double last = 0;
+  for (int i = 0; i <= 40; ++i) {
+    IterationStats s = loop.step();
+    if (i > 0) {
+      EXPECT_LT(s.threshold, 10 * last) << "iteration " << i;
+    }
+    last = s.threshold;
+  }
+  EXPECT_GT(loop.archive().size(), 20u);
+}
+
 }  // namespace
 }  // namespace ruda

@@ -52,7 +52,7 @@ write_config() {  # ITERATIONS
   cat > "$work/config.json" <<JSON
 {"task": "forward", "variant": "ruda", "iterations": $1, "batch_size": 16, "target_size": 60,
  "encoder_max_epochs": 2, "encoder_first_gap": 3, "task_period": 5, "refill_period": 4,
- "checkpoint_iterations": 1, "seed": 3, "threads": 2}
+ "checkpoint_iterations": 1, "seed": 3, "threads": 2, "alpha": 4e-4}
 JSON
 }
 
@@ -102,7 +102,7 @@ same_results() {  # A X WHAT
 # ---------------------------------------------------------------------------------------------
 # a. SIGKILL campaign: kill, check the folder, resume (1 and 2 threads in turn), until it ends
 want_kills=12 min_kills=10
-iterations=30
+iterations=40
 for attempt in 1 2 3; do
   write_config "$iterations"
   A=$work/whole B=$work/killed
@@ -151,7 +151,7 @@ for attempt in 1 2 3; do
           done
           [ "$mode" = first-write ] || sleep_ms "$(rand_between 0 25)"
           ;;
-        mid-iteration) sleep_ms "$(rand_between 400 4000)" ;;
+        mid-iteration) sleep_ms "$(rand_between 300 1500)" ;;
       esac
       kill -9 "$pid" 2>/dev/null || true
     fi
@@ -175,26 +175,8 @@ for attempt in 1 2 3; do
       fi
     done < <(tmp_files "$B")
     during_write=$((during_write + new_tmp))
-    if [ ! -e "$B/config.json" ] && [ -d "$B" ] && [ -n "$(ls -A "$B")" ]; then
-      # killed before config.json was complete: the same `ruda run --out`, or a --resume, must
-      # take the folder up again (either one killed after 4 s if it does)
-      left=$(ls -A "$B" | tr '\n' ' ')
-      rc=0
-      timeout -s KILL 4 "$ruda" run --config "$work/config.json" --out "$B" > "$work/bg.log" 2>&1 || rc=$?
-      said=$(grep -m1 '^ruda: error' "$work/bg.log" || true)
-      if [ "$rc" -eq 1 ]; then
-        rc=0
-        timeout -s KILL 4 "$ruda" run --resume "$B" > "$work/bg.log" 2>&1 || rc=$?
-        said="$said / $(grep -m1 '^ruda: error' "$work/bg.log" || true)"
-      fi
-      if [ "$rc" -eq 1 ]; then
-        problem "kill $kills ($mode) left $B holding only '${left% }', and neither 'ruda run --out'" \
-          "nor 'ruda run --resume' takes it up ($said): the run cannot go on unless the folder" \
-          "is deleted by hand"
-        rm -f "$B"/*.tmp-*  # so that the campaign goes on
-      fi
-      [ -f "$B/summary.json" ] && break
-    fi
+    # killed before config.json was complete: launch_next starts the same `ruda run --out` again,
+    # which must take the folder up (it holds only a temporary file), or the campaign fails
     [ -e "$B/config.json" ] && check_state "$B" "after kill $kills ($mode)"
     launch_next
   done
