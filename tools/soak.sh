@@ -5,9 +5,11 @@
 #            whichever is later;
 #   memory   after warm-up, RSS (VmRSS) never above its value at the end of warm-up by more than
 #            10 % plus a slack (see SLACK_KB below);
-#   speed    the median evaluations/s of the last quarter after warm-up at least 0.85 x the
-#            median of the first quarter.
-# Writes into DIR: soak.csv (elapsed_s, rss_kb, hwm_kb, iteration, archive_size, evals_per_s),
+#   speed    evaluations per CPU-second of the process in the last quarter after warm-up at
+#            least 0.85 x the first quarter's (CPU time, so that a neighbour slowing this shared
+#            machine does not read as decay; the wall-clock medians are reported beside it).
+# Writes into DIR: soak.csv (elapsed_s, rss_kb, hwm_kb, cpu_ticks, iteration, archive_size,
+# evals_per_s),
 # checkpoints.txt (when run/checkpoint.bin was seen to change), config.json, the run folder run/
 # and ruda's own output in ruda.log. Prints a short report;
 # exit status 0 when it passes, 1 when it fails, 2 on a usage or set-up error. Needs no terminal.
@@ -91,7 +93,7 @@ echo "soak: $minutes min of ruda run (forward, ruda, target $target), pid $pid, 
   "${interval}s, into $out"
 
 progress="$out/run/progress.csv"
-echo "elapsed_s,rss_kb,hwm_kb,iteration,archive_size,evals_per_s" > "$out/soak.csv"
+echo "elapsed_s,rss_kb,hwm_kb,cpu_ticks,iteration,archive_size,evals_per_s" > "$out/soak.csv"
 : > "$out/checkpoints.txt"
 cols=""
 last_ckpt=""
@@ -107,6 +109,7 @@ while :; do
   fi
   rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
   hwm=$(awk '/^VmHWM:/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
+  cpu=$(awk '{ print $14 + $15 }' "/proc/$pid/stat" 2> /dev/null || true)  # utime + stime
   row=""
   if [ -s "$progress" ]; then
     if [ -z "$cols" ]; then
@@ -128,8 +131,8 @@ while :; do
     echo "$e ${ckpt#* }" >> "$out/checkpoints.txt"  # elapsed_s, bytes
     last_ckpt=$ckpt
   fi
-  if [ -n "$rss" ] && [ -n "$row" ]; then
-    echo "$e,$rss,$hwm,$row" >> "$out/soak.csv"
+  if [ -n "$rss" ] && [ -n "$cpu" ] && [ -n "$row" ]; then
+    echo "$e,$rss,$hwm,$cpu,$row" >> "$out/soak.csv"
   fi
   sleep "$interval"
 done
@@ -151,7 +154,7 @@ trap - EXIT
 stop_s=$(awk -v a="$t_stop" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
 
 python3 - "$out" "$target" "$SLACK_KB" "$rc" "$stop_s" <<'PY'
-import csv, statistics, sys, os
+import csv, json, statistics, sys, os
 out, target, slack_kb, rc, stop_s = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(out, "soak.csv")))]
 failures = []
@@ -204,11 +207,23 @@ if len(post) >= 4:
     last = [v for i, v in rate.items() if c <= i <= d]
 m_first = statistics.median(first) if first else float("nan")
 m_last = statistics.median(last) if last else float("nan")
-if not first or not last:
+# the judgement: evaluations per CPU-second of the process over each quarter
+batch = json.load(open(os.path.join(out, "run", "config.json")))["batch_size"]
+clock = os.sysconf("SC_CLK_TCK")
+def per_cpu_second(window):
+    if len(window) < 2 or window[-1]["cpu_ticks"] <= window[0]["cpu_ticks"]:
+        return float("nan")
+    evals = (window[-1]["iteration"] - window[0]["iteration"]) * batch
+    return evals / ((window[-1]["cpu_ticks"] - window[0]["cpu_ticks"]) / clock)
+c_first = c_last = float("nan")
+if len(post) >= 4:
+    c_first = per_cpu_second([r for r in post if r["elapsed_s"] <= t_w + q])
+    c_last = per_cpu_second([r for r in post if r["elapsed_s"] >= t_e - q])
+if not first or not last or c_first != c_first or c_last != c_last:
     failures.append("too few iterations after warm-up to compare throughput")
-elif m_last < 0.85 * m_first:
-    failures.append(f"throughput fell: median {m_last:.1f} evals/s in the last quarter < 0.85 x "
-                    f"{m_first:.1f} in the first quarter after warm-up")
+elif c_last < 0.85 * c_first:
+    failures.append(f"throughput fell: {c_last:.1f} evaluations per CPU-second in the last "
+                    f"quarter < 0.85 x {c_first:.1f} in the first quarter after warm-up")
 
 iters = int(rows[-1]["iteration"]) + 1
 print(f"soak: {total:.0f} s, {iters} iterations, {len(rows)} samples; archive target {target}, "
@@ -218,9 +233,10 @@ print(f"  memory: peak RSS {peak_rss / 1024:.1f} MiB (VmHWM {peak_hwm / 1024:.1f
       f"RSS at warm-up end {rss_warm / 1024:.1f} MiB, highest after {rss_max_post / 1024:.1f} MiB, "
       f"at the end {rss_end / 1024:.1f} MiB (limit {limit / 1024:.1f} MiB: +10% +{slack_kb / 1024:.0f} MiB"
       + (f", {len(late)} periodic checkpoint(s) after warm-up" if late else "") + ")")
-print(f"  throughput: median {m_first:.1f} evals/s over {len(first)} iterations of the first "
-      f"quarter after warm-up, {m_last:.1f} over {len(last)} of the last "
-      f"({m_last / m_first if m_first else float('nan'):.2f}x, at least 0.85x)")
+print(f"  throughput: {c_first:.1f} evaluations per CPU-second in the first quarter after "
+      f"warm-up, {c_last:.1f} in the last ({c_last / c_first if c_first else float('nan'):.2f}x, "
+      f"at least 0.85x); wall clock: median {m_first:.1f} evals/s over {len(first)} iterations, "
+      f"{m_last:.1f} over {len(last)} ({m_last / m_first if m_first else float('nan'):.2f}x)")
 print(f"  stop: SIGINT, exit {rc} after {stop_s} s, checkpoint "
       + ("written" if os.path.exists(os.path.join(out, "run", "checkpoint.bin")) else "MISSING"))
 low = min((r["archive_size"] for r in post), default=float("nan"))
