@@ -3,6 +3,8 @@ add_library(ruda_engine STATIC
   controller.cc
   evaluation.cc
   episode.cc
+  servo.cc
+  servo_step.cc
   genome_file.cc
   hexapod.cc
   mujoco_model.cc
@@ -55,7 +57,7 @@ target_link_libraries(ruda_render PUBLIC ruda_engine PRIVATE ${OSMESA_LIBRARY} $
 # for baseline x86-64 with Eigen's alignment as libdart has it, symbols hidden but its entry
 find_package(DART 6.12 QUIET CONFIG COMPONENTS dart collision-ode collision-bullet)
 if(DART_FOUND)
-  add_library(ruda_dart MODULE dart_model.cc)
+  add_library(ruda_dart MODULE dart_model.cc servo.cc)
   target_compile_options(ruda_dart PRIVATE -march=x86-64 -mtune=generic -fvisibility=hidden
                                            -fvisibility-inlines-hidden)
   target_compile_definitions(ruda_dart PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)

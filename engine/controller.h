@@ -7,7 +7,8 @@
 //   [296, 308)  output biases b2 (12)
 // Inputs (24): the 12 joint angles in leg order (alpha_0, beta_0, ..., alpha_5, beta_5), each
 // divided by its joint's half range (pi/2, so within [-1, 1]); then their 12 velocities in the same
-// order, divided by the 5 rad/s velocity limit and clipped to [-1, 1].
+// order, divided by their servo's velocity limit (5 rad/s, the actuators' ctrlrange) and clipped
+// to [-1, 1].
 // Activations: tanh on the hidden and on the output layer.
 // Outputs (12): targets in the same order, y in (-1, 1) mapped linearly onto the joint's range.
 #pragma once
@@ -27,7 +28,6 @@ inline constexpr int kGenomeSize = (kControllerInputs + 1) * kControllerHidden +
                                    (kControllerHidden + 1) * kControllerOutputs;  // 308
 inline constexpr double kGenomeLower = -1.0;
 inline constexpr double kGenomeUpper = 1.0;
-inline constexpr double kVelocityScale = 5.0;  // rad/s, the servos' velocity limit
 
 using ControllerInputs = std::array<double, kControllerInputs>;
 using ControllerOutputs = std::array<double, kControllerOutputs>;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/dart_backend.h"
+#include "engine/servo.h"
 
 namespace ruda {
 namespace {
@@ -50,9 +51,11 @@ Eigen::Isometry3d pose(const double* pos, const double* quat) {
   return t;
 }
 
-// one actuator's law on one degree of freedom
+// one actuator's law on one degree of freedom: DART's own servo for a velocity actuator (ctrl is
+// the commanded velocity), the affine torque law otherwise
 struct Actuator {
   int dof = -1;  // index into the simulator's dofs
+  bool servo = false;
   double gain = 0, bias[3] = {0, 0, 0}, gear = 1;
   bool ctrl_limited = false, force_limited = false;
   double ctrl_lo = 0, ctrl_hi = 0, force_lo = 0, force_hi = 0;
@@ -107,6 +110,8 @@ class DartSimulator final : public EpisodeSimulator {
     qpos_.assign(t.m->nq, 0);
     qvel_.assign(t.m->nv, 0);
     ctrl_.assign(t.m->nu, 0);
+    servo_dof_.assign(dofs_.size(), false);
+    for (const Actuator& act : t.actuators) servo_dof_[act.dof] = servo_dof_[act.dof] || act.servo;
     reset();
   }
   ~DartSimulator() override {
@@ -133,20 +138,30 @@ class DartSimulator final : public EpisodeSimulator {
   void prepare() override { mirror(); }
 
   void step() override {
-    // the model's actuator law, as MuJoCo computes it for a joint transmission
+    // servos get their velocity command (setCommand clips it to the joint's velocity limits;
+    // the constraint solver bounds its force by the effort limits); the other actuators the
+    // model's torque law, as MuJoCo computes it for a joint transmission
     std::vector<double>& force = force_;
     force.assign(dofs_.size(), 0.0);
     for (int a = 0; a < static_cast<int>(t_.actuators.size()); ++a) {
       const Actuator& act = t_.actuators[a];
       double u = ctrl_[a];
       if (act.ctrl_limited) u = std::clamp(u, act.ctrl_lo, act.ctrl_hi);
+      if (act.servo) {
+        dofs_[act.dof]->setCommand(u);
+        continue;
+      }
       const double q = dofs_[act.dof]->getPosition(), qd = dofs_[act.dof]->getVelocity();
       double f = act.gain * u + act.bias[0] + act.bias[1] * q + act.bias[2] * qd;
       if (act.force_limited) f = std::clamp(f, act.force_lo, act.force_hi);
       force[act.dof] += act.gear * f;
     }
-    for (std::size_t i = 0; i < dofs_.size(); ++i) dofs_[i]->setForce(force[i]);
-    world_->step();  // clears the forces afterwards
+    for (std::size_t i = 0; i < dofs_.size(); ++i) {
+      if (!servo_dof_[i]) dofs_[i]->setForce(force[i]);
+    }
+    // this step's joint impulses alone, so the servo's force can be read back
+    robot_->clearConstraintImpulses();
+    world_->step();  // clears forces and commands afterwards
     mirror();
   }
 
@@ -155,6 +170,18 @@ class DartSimulator final : public EpisodeSimulator {
   const double* qvel() const override { return qvel_.data(); }
   double* ctrl() override { return ctrl_.data(); }
   double time() const override { return world_->getTime(); }
+
+  // a servo's force: the joint's constraint impulse of the last step over the timestep, which
+  // sums the servo's row and the limits' (position and velocity, enforced with unbounded
+  // force); clipped to the effort range, that is the servo's share whenever a velocity limit
+  // holds the joint (the servo then pushes with its effort against the load) and exact without
+  // a limit; only while a joint presses into a position limit can the servo's share be lower
+  double actuator_force(int a) const override {
+    const Actuator& act = t_.actuators.at(a);
+    if (!act.servo) return force_.empty() ? 0.0 : force_[act.dof];
+    const double f = dofs_[act.dof]->getConstraintImpulse() / world_->getTimeStep();
+    return std::clamp(f, act.force_lo, act.force_hi);
+  }
 
   int contacts(std::array<bool, kLegs>& touching) const override {
     touching.fill(false);
@@ -226,6 +253,7 @@ class DartSimulator final : public EpisodeSimulator {
   std::vector<std::pair<const ShapeNode*, int>> feet_;
   const ShapeNode* floor_ = nullptr;
   std::vector<double> qpos_, qvel_, ctrl_, force_;
+  std::vector<bool> servo_dof_;  // driven by Joint::SERVO
 };
 
 // the collision detector by name; each is checked against the shapes the model uses
@@ -397,6 +425,12 @@ void Model::build(const mjModel* m, const DartOptions& o) {
     t_.floor_shape = "floor";
   }
 
+  // the joints driven by a velocity servo
+  std::vector<bool> servo_joint(m->njnt, false);
+  for (int a = 0; a < m->nu; ++a) {
+    if (is_velocity_actuator(m, a)) servo_joint[m->actuator_trnid[2 * a]] = true;
+  }
+
   // the robot: bodies in MuJoCo's order (parents come first)
   SkeletonPtr robot = Skeleton::create("robot");
   t_.body_names.assign(m->nbody, "");
@@ -442,7 +476,8 @@ void Model::build(const mjModel* m, const DartOptions& o) {
         joint->setDampingCoefficient(0, m->dof_damping[dof]);
         joint->setSpringStiffness(0, m->jnt_stiffness[j]);
         joint->setRestPosition(0, m->qpos_spring[m->jnt_qposadr[j]]);
-        joint->setCoulombFriction(0, m->dof_frictionloss[dof]);
+        // a servo's friction loss is MuJoCo's carrier of the servo (servo_step.h), not friction
+        joint->setCoulombFriction(0, servo_joint[j] ? 0.0 : m->dof_frictionloss[dof]);
         t_.hinges.push_back({j, m->jnt_qposadr[j], dof});
       }
     }
@@ -524,6 +559,21 @@ void Model::build(const mjModel* m, const DartOptions& o) {
     act.force_limited = m->actuator_forcelimited[a];
     act.force_lo = m->actuator_forcerange[2 * a];
     act.force_hi = m->actuator_forcerange[2 * a + 1];
+    // a velocity actuator becomes DART's servo, with the actuator's ranges as the joint's
+    // velocity and effort limits (robot_dart's set_actuator_types("servo"))
+    if (is_velocity_actuator(m, a)) {
+      if (!act.ctrl_limited || !act.force_limited) {
+        throw untranslatable("actuator '" + name_of(m, mjOBJ_ACTUATOR, a) +
+                             "': a velocity servo needs ctrlrange and forcerange");
+      }
+      act.servo = true;
+      auto* joint = robot->getJoint(name_of(m, mjOBJ_JOINT, m->actuator_trnid[2 * a]));
+      joint->setActuatorType(dart::dynamics::Joint::SERVO);
+      joint->setVelocityLowerLimit(0, act.ctrl_lo);
+      joint->setVelocityUpperLimit(0, act.ctrl_hi);
+      joint->setForceLowerLimit(0, act.force_lo);
+      joint->setForceUpperLimit(0, act.force_hi);
+    }
     t_.actuators.push_back(act);
   }
 }

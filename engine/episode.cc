@@ -9,6 +9,8 @@
 #include "engine/float_mode.h"
 #include "engine/mujoco_model.h"
 #include "engine/orientation.h"
+#include "engine/servo.h"
+#include "engine/servo_step.h"
 
 namespace ruda {
 namespace {
@@ -26,19 +28,18 @@ int steps_in(double period, double dt) {
 // maps a network output in (-1, 1) onto [lo, hi]
 double to_range(double y, double lo, double hi) { return lo + 0.5 * (y + 1.0) * (hi - lo); }
 
-void apply_controller(const EpisodePlan& plan, std::span<const double> genome,
-                      EpisodeSimulator& sim) {
+// the network's joint targets at a control tick, in servo slot order (ankle = -knee)
+void update_targets(const EpisodePlan& plan, std::span<const double> genome,
+                    const EpisodeSimulator& sim, std::array<double, kServos>& targets) {
   const HexapodLayout& h = plan.layout;
   ControllerInputs in;
-  read_controller_inputs(h, sim.qpos(), sim.qvel(), in.data());
-  double* ctrl = sim.ctrl();
+  read_controller_inputs(plan, sim.qpos(), sim.qvel(), in.data());
   ControllerOutputs y = controller_forward(genome, in);
   for (int l = 0; l < kLegs; ++l) {
-    double alpha = to_range(y[2 * l], h.hip_range_lo[l], h.hip_range_hi[l]);
-    double beta = to_range(y[2 * l + 1], h.knee_range_lo[l], h.knee_range_hi[l]);
-    ctrl[h.hip_actuator[l]] = alpha;
-    ctrl[h.knee_actuator[l]] = beta;
-    ctrl[h.ankle_actuator[l]] = -beta;
+    const double beta = to_range(y[2 * l + 1], h.knee_range_lo[l], h.knee_range_hi[l]);
+    targets[3 * l] = to_range(y[2 * l], h.hip_range_lo[l], h.hip_range_hi[l]);
+    targets[3 * l + 1] = beta;
+    targets[3 * l + 2] = -beta;
   }
 }
 
@@ -70,7 +71,8 @@ class MujocoSimulator final : public EpisodeSimulator {
   // a full reset (warm-start included) makes the episode independent of d's past
   void reset() override { mj_resetData(m_, d_); }
   void prepare() override { mj_forward(m_, d_); }
-  void step() override { mj_step(m_, d_); }
+  void step() override { servo_step(m_, d_, plan_.servo, servo_); }
+  double actuator_force(int a) const override { return d_->actuator_force[a]; }
   int nq() const override { return m_->nq; }
   const double* qpos() const override { return d_->qpos; }
   const double* qvel() const override { return d_->qvel; }
@@ -96,6 +98,7 @@ class MujocoSimulator final : public EpisodeSimulator {
   const mjModel* m_;
   const EpisodePlan& plan_;
   mjData* d_;
+  ServoWorkspace servo_;
 };
 
 }  // namespace
@@ -112,20 +115,29 @@ EpisodePlan make_episode_plan(const mjModel* m, double timestep) {
                       " s does not divide the 0.02 s control period and the 0.1 s record period");
   }
   plan.layout = find_hexapod_layout(m);
+  plan.servo = find_servo(m, plan.layout);
+  if (m->opt.integrator != mjINT_EULER) {
+    throw MujocoError(
+        "the servo step integrates as MuJoCo's Euler does (engine/servo_step.h): "
+        "set <option integrator=\"Euler\">");
+  }
   plan.leg_of_geom.assign(m->ngeom, -1);
   for (int l = 0; l < kLegs; ++l) plan.leg_of_geom[plan.layout.foot_geom[l]] = l;
   return plan;
 }
 
-void read_controller_inputs(const HexapodLayout& h, const double* qpos, const double* qvel,
+void read_controller_inputs(const EpisodePlan& plan, const double* qpos, const double* qvel,
                             double* in) {
+  const HexapodLayout& h = plan.layout;
+  const ServoParameters& s = plan.servo;
   for (int l = 0; l < kLegs; ++l) {
     double hip_half = 0.5 * (h.hip_range_hi[l] - h.hip_range_lo[l]);
     double knee_half = 0.5 * (h.knee_range_hi[l] - h.knee_range_lo[l]);
     in[2 * l] = qpos[h.hip_qpos[l]] / hip_half;
     in[2 * l + 1] = qpos[h.knee_qpos[l]] / knee_half;
-    in[12 + 2 * l] = std::clamp(qvel[h.hip_qvel[l]] / kVelocityScale, -1.0, 1.0);
-    in[12 + 2 * l + 1] = std::clamp(qvel[h.knee_qvel[l]] / kVelocityScale, -1.0, 1.0);
+    // velocities in units of the servo's upper velocity limit
+    in[12 + 2 * l] = std::clamp(qvel[h.hip_qvel[l]] / s.velocity_hi[3 * l], -1.0, 1.0);
+    in[12 + 2 * l + 1] = std::clamp(qvel[h.knee_qvel[l]] / s.velocity_hi[3 * l + 1], -1.0, 1.0);
   }
 }
 
@@ -161,16 +173,27 @@ EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
 
     std::array<long, kLegs> foot_steps{};
     std::array<long, 6> orientation_steps{};
+    std::array<double, kServos> targets{};
+    const ServoParameters& servo = plan.servo;
     long contact_sum = 0;
     int step = 0;
     for (; step < plan.total_steps; ++step) {
-      if (step % plan.control_every == 0) apply_controller(plan, genome, sim);
+      // targets at 50 Hz, the servo's velocity commands at every physics step
+      if (step % plan.control_every == 0) update_targets(plan, genome, sim, targets);
+      servo_commands(servo, targets.data(), qpos, plan.timestep, sim.ctrl());
       sim.step();
       trace();
 
       if (Status s = sim.trouble(&r.reason); s != Status::kValid) {
         r.status = s;
         break;
+      }
+
+      // the servos' extremes
+      for (int k = 0; k < kServos; ++k) {
+        r.max_joint_speed = std::max(r.max_joint_speed, std::abs(sim.qvel()[servo.qvel[k]]));
+        r.max_joint_torque =
+            std::max(r.max_joint_torque, std::abs(sim.actuator_force(servo.actuator[k])));
       }
 
       // feet on the floor

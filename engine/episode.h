@@ -10,6 +10,7 @@
 #include "engine/episode_simulator.h"
 #include "engine/evaluation.h"
 #include "engine/hexapod.h"
+#include "engine/servo.h"
 
 namespace ruda {
 
@@ -29,11 +30,12 @@ struct EpisodePlan {
   int control_every = 0;  // steps between controller updates (50 Hz)
   int record_every = 0;   // steps between stream samples (10 Hz)
   HexapodLayout layout;
+  ServoParameters servo;                 // the joints' velocity servo, from the model
   std::vector<signed char> leg_of_geom;  // (ngeom) leg whose foot a geom is, or -1
 };
 
 // checks that the timestep (the model's, or `timestep` when positive) divides the control and
-// record periods; throws MujocoError if not
+// record periods and that the model has the hexapod's parts and servo; throws MujocoError if not
 EpisodePlan make_episode_plan(const mjModel* m, double timestep = 0);
 
 // how an episode begins: from the model's initial state (every evaluation), or from wherever
@@ -58,7 +60,7 @@ EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
 
 // the controller's inputs read from a joint state in MuJoCo's layout (see controller.h for the
 // scaling)
-void read_controller_inputs(const HexapodLayout& h, const double* qpos, const double* qvel,
+void read_controller_inputs(const EpisodePlan& plan, const double* qpos, const double* qvel,
                             double* inputs24);
 
 }  // namespace ruda

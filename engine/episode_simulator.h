@@ -20,7 +20,7 @@ class EpisodeSimulator {
   virtual void reset() = 0;
   // derived quantities of the current state, before the first step of an episode
   virtual void prepare() = 0;
-  // one timestep with the current ctrl
+  // one timestep with the current ctrl (the servos' velocity commands, see servo.h)
   virtual void step() = 0;
 
   // the arrays stay at the same address for the simulator's life
@@ -32,6 +32,8 @@ class EpisodeSimulator {
 
   // after a step: which feet touch the floor; returns the number of contacts
   virtual int contacts(std::array<bool, kLegs>& foot_on_floor) const = 0;
+  // after a step: the force actuator a exerted during it (N·m), as the integrator realised it
+  virtual double actuator_force(int a) const = 0;
   // after a step: numerical trouble the engine reported, as a status (kValid: none)
   virtual Status trouble(std::string* reason) const = 0;
 };

@@ -14,6 +14,7 @@
 #include "engine/controller.h"
 #include "engine/float_mode.h"
 #include "engine/random_genomes.h"
+#include "engine/servo_step.h"
 
 namespace ruda {
 namespace {
@@ -29,9 +30,11 @@ struct BareRound {
   double contacts_per_step;
 };
 
-// what `mujoco-testspeed MODEL steps threads` does: each thread resets its own data once and
-// steps it `steps` times
-BareRound bare_round(const mjModel* m, std::vector<DataPtr>& data, long steps, std::uint64_t seed) {
+// what `mujoco-testspeed MODEL steps threads` does, with the engine's physics step (servo_step:
+// testspeed's mj_step would integrate the servos' stiff velocity actuators explicitly and
+// diverge): each thread resets its own data once and steps it `steps` times
+BareRound bare_round(const mjModel* m, const ServoParameters& servo, std::vector<DataPtr>& data,
+                     long steps, std::uint64_t seed) {
   const int threads = static_cast<int>(data.size());
   std::vector<long> contacts(threads, 0);
   auto t0 = Clock::now();
@@ -41,12 +44,13 @@ BareRound bare_round(const mjModel* m, std::vector<DataPtr>& data, long steps, s
     mjData* d = data[t].get();
     FlushSubnormals float_mode;  // the engine's mode, for a like-for-like comparison
     mj_resetData(m, d);
+    ServoWorkspace workspace;
     std::mt19937_64 gen(mix_seed(seed + t));
     long ncon = 0;
     for (long s = 0; s < steps; ++s) {
-      // testspeed's default control noise: 0.01 times a rough standard normal
+      // testspeed's default control noise: 0.01 times a rough standard normal (here rad/s)
       for (int u = 0; u < m->nu; ++u) d->ctrl[u] = 0.01 * (unit_double(gen()) - 0.5) * 3.46;
-      mj_step(m, d);
+      servo_step(m, d, servo, workspace);
       ncon += d->ncon;
     }
     contacts[t] = ncon;
@@ -118,6 +122,7 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
 
   std::vector<DataPtr> data;
   for (int t = 0; t < rep.threads; ++t) data.push_back(make_data(m));
+  const ServoParameters servo = find_servo(m, find_hexapod_layout(m));
 
   // a round: 16 episodes per thread, and 20000 bare steps per thread (the testspeed
   // command); about half a second each at 50 k steps/s per thread
@@ -129,7 +134,7 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
   long eval_steps = 0, neutral_steps = 0;
   auto start = Clock::now();
   for (int round = 0; round < 3 || seconds_since(start) < seconds; ++round) {
-    BareRound b = bare_round(m, data, bare_steps, seed + round);
+    BareRound b = bare_round(m, servo, data, bare_steps, seed + round);
     bare_rates.push_back(b.steps_per_s);
     bare_contacts.push_back(b.contacts_per_step);
 

@@ -1,4 +1,4 @@
-// Throughput of the engine against bare mj_step on the same model, measured side by side.
+// Throughput of the engine against bare stepping of the same model, measured side by side.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -21,9 +21,10 @@ struct ThroughputReport {
   double evals_per_s = 0;
   double contacts_per_step = 0;
 
-  // bare stepping as mujoco-testspeed does it: each thread resets its own mjData, then
-  // mj_step's it 20000 times with small control noise (the robot stands), no controller, no
-  // recording; in the engine's floating-point mode (float_mode.h), which testspeed lacks
+  // bare stepping as mujoco-testspeed does it, with the engine's physics step (servo_step.h):
+  // each thread resets its own mjData, then steps it 20000 times with small velocity commands
+  // (the robot stands), no controller, no recording; in the engine's floating-point mode
+  // (float_mode.h), which testspeed lacks
   double bare_steps_per_s = 0;
   double bare_contacts_per_step = 0;
 
@@ -33,7 +34,8 @@ struct ThroughputReport {
   double neutral_contacts_per_step = 0;
 
   // `mujoco-testspeed MODEL 20000 threads` run as a process in each round (0 when not asked for
-  // or not installed); it lacks the engine's floating-point mode
+  // or not installed): MuJoCo's own mj_step, which lacks the engine's floating-point mode and
+  // applies the model's velocity actuators explicitly (a reference for mj_step's cost only)
   double testspeed_steps_per_s = 0;
 
   double ratio() const { return bare_steps_per_s > 0 ? steps_per_s / bare_steps_per_s : 0; }

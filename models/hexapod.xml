@@ -6,16 +6,27 @@
   <option timestep="0.005" integrator="Euler" solver="Newton" iterations="50" tolerance="1e-8"/>
   <size nconmax="64" njmax="384"/>
 
+  <custom>
+    <!-- the lab's servo corrects 1/pi of the position error per physics step -->
+    <numeric name="servo_step_fraction" data="0.3183098861837907"/>
+  </custom>
+
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="2048"/>
   </visual>
 
   <default>
-    <!-- servo: kp with joint damping gives a first-order tracking rate kp/damping of about
-         21 1/s, as the lab's DART servos; forcerange is the 4 N·m effort limit -->
-    <joint type="hinge" range="-1.5708 1.5708" damping="0.38" armature="0.002"/>
-    <position kp="8" ctrlrange="-1.5708 1.5708" forcerange="-4 4"/>
+    <!-- servo (engine/servo.h): every physics step the engine commands the velocity
+         servo_step_fraction * (q_target - q) / dt, clipped to ctrlrange (the 5 rad/s velocity
+         limit), and holds it within forcerange (the 4 N·m effort limit) with the joint's
+         friction-loss row, aimed at the command each step (engine/servo_step.h): frictionloss
+         only makes MuJoCo create that row, solimpfriction sets how much of the command a step
+         reaches (99.9 %, harder than the contacts, as DART's servo row is hard). kv is for programs stepping this file with plain mj_step; ruda does not
+         use it. No damping, no armature: the lab's URDF has none -->
+    <joint type="hinge" range="-1.5708 1.5708" damping="0" armature="0" frictionloss="4"
+           solimpfriction="0.999 0.999 0.001"/>
+    <velocity kv="0.05" ctrlrange="-5 5" forcerange="-4 4"/>
     <default class="hip"><joint axis="0 0 1"/></default>
     <default class="knee"><joint axis="0 1 0"/></default>
     <default class="ankle"><joint axis="0 -1 0"/></default>
@@ -36,7 +47,7 @@
     <geom name="floor" type="plane" size="50 50 0.1" material="grid" contype="0" conaffinity="1"/>
     <body name="torso" pos="0 0 0.15">
       <inertial pos="0 0 0" mass="0.6791" diaginertia="0.00195383 0.00304169 0.00479586"/>
-      <joint name="root" type="free" damping="0" armature="0" limited="false"/>
+      <joint name="root" type="free" damping="0" armature="0" frictionloss="0" limited="false"/>
       <geom name="torso" type="box" size="0.114 0.0905 0.021" rgba="0.2 0.45 0.75 1"/>
       <body name="coxa_0" pos="0.093 -0.053 0" euler="0 0 -0.7854">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="5.57532e-06 8.95832e-06 8.95832e-06"/>
@@ -150,23 +161,23 @@
   </worldbody>
 
   <actuator>
-    <position name="hip_0" joint="hip_0"/>
-    <position name="knee_0" joint="knee_0"/>
-    <position name="ankle_0" joint="ankle_0"/>
-    <position name="hip_1" joint="hip_1"/>
-    <position name="knee_1" joint="knee_1"/>
-    <position name="ankle_1" joint="ankle_1"/>
-    <position name="hip_2" joint="hip_2"/>
-    <position name="knee_2" joint="knee_2"/>
-    <position name="ankle_2" joint="ankle_2"/>
-    <position name="hip_3" joint="hip_3"/>
-    <position name="knee_3" joint="knee_3"/>
-    <position name="ankle_3" joint="ankle_3"/>
-    <position name="hip_4" joint="hip_4"/>
-    <position name="knee_4" joint="knee_4"/>
-    <position name="ankle_4" joint="ankle_4"/>
-    <position name="hip_5" joint="hip_5"/>
-    <position name="knee_5" joint="knee_5"/>
-    <position name="ankle_5" joint="ankle_5"/>
+    <velocity name="hip_0" joint="hip_0"/>
+    <velocity name="knee_0" joint="knee_0"/>
+    <velocity name="ankle_0" joint="ankle_0"/>
+    <velocity name="hip_1" joint="hip_1"/>
+    <velocity name="knee_1" joint="knee_1"/>
+    <velocity name="ankle_1" joint="ankle_1"/>
+    <velocity name="hip_2" joint="hip_2"/>
+    <velocity name="knee_2" joint="knee_2"/>
+    <velocity name="ankle_2" joint="ankle_2"/>
+    <velocity name="hip_3" joint="hip_3"/>
+    <velocity name="knee_3" joint="knee_3"/>
+    <velocity name="ankle_3" joint="ankle_3"/>
+    <velocity name="hip_4" joint="hip_4"/>
+    <velocity name="knee_4" joint="knee_4"/>
+    <velocity name="ankle_4" joint="ankle_4"/>
+    <velocity name="hip_5" joint="hip_5"/>
+    <velocity name="knee_5" joint="knee_5"/>
+    <velocity name="ankle_5" joint="ankle_5"/>
   </actuator>
 </mujoco>

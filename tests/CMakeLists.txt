@@ -11,6 +11,7 @@ add_executable(engine_tests
   engine/orientation_test.cc
   engine/replay_test.cc
   engine/result_queue_test.cc
+  engine/servo_test.cc
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine Eigen3::Eigen GTest::gtest_main)

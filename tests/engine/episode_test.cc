@@ -109,17 +109,12 @@ TEST_F(EpisodeTest, WrongLengthGenomeIsInvalidWithAReason) {
 }
 
 TEST_F(EpisodeTest, UnstableSimulationIsMarkedInvalid) {
-  // a timestep far too large for the servos makes the joints blow up
   ModelPtr coarse(mj_copyModel(nullptr, m));
   coarse->opt.timestep = 0.1 / 3;  // divides 0.1 s but not 0.02 s: rejected
   EXPECT_THROW(make_episode_plan(coarse.get()), MujocoError);
+  // the servo is implicit and stable at any timestep: an absurd gravity makes the state blow up
   coarse->opt.timestep = 0.02;
-  for (int i = 0; i < coarse->nv; ++i) coarse->dof_damping[i] = 0;
-  for (int u = 0; u < coarse->nu; ++u) {
-    coarse->actuator_gainprm[u * mjNGAIN] = 1e6;
-    coarse->actuator_biasprm[u * mjNBIAS + 1] = -1e6;
-    coarse->actuator_forcelimited[u] = 0;
-  }
+  coarse->opt.gravity[2] = -1e12;
   EpisodePlan coarse_plan = make_episode_plan(coarse.get());
   DataPtr cd = make_data(coarse.get());
   EvaluationResult r = run_episode(coarse.get(), coarse_plan, cd.get(), random_genome(1, 0), 4);
