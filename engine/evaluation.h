@@ -56,6 +56,11 @@ struct EvaluationResult {
   // and below -theta: (roll+, roll-, pitch+, pitch-, yaw+, yaw-), theta = 0.005 pi
   std::array<double, 6> body_orientation{};
 
+  // the servos' extremes over joints and physics steps: largest |qdot| of the 18 joints (rad/s)
+  // and largest |force| of their actuators (N·m)
+  double max_joint_speed = 0;
+  double max_joint_torque = 0;
+
   std::int64_t steps = 0;    // mj_step calls made
   double mean_contacts = 0;  // contacts per step, averaged over the episode
 

@@ -11,12 +11,13 @@ namespace {
 // a result's every field is encoded below: a new field must be added there (and to the
 // round-trip test) before this size is updated (libstdc++'s layout)
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(EvaluationResult) == 4576, "EvaluationResult changed: update its encoding");
+static_assert(sizeof(EvaluationResult) == 4592, "EvaluationResult changed: update its encoding");
 #endif
 
-// the first 8 bytes of every message: kind and protocol version
+// the first 8 bytes of every message: kind and protocol version ("RUDAPI02": results carry the
+// servos' extremes)
 constexpr std::uint64_t magic(char kind) {
-  return 0x3130495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
+  return 0x3230495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
 }
 
 void start(BinaryWriter& w, char kind) { w.value(magic(kind)); }
@@ -62,6 +63,8 @@ void write_result(BinaryWriter& w, const EvaluationResult& e) {
   write_pose(w, e.final_pose_initial);
   write_fixed(w, e.duty_factor);
   write_fixed(w, e.body_orientation);
+  w.value(e.max_joint_speed);
+  w.value(e.max_joint_torque);
   w.value(e.steps);
   w.value(e.mean_contacts);
 }
@@ -78,6 +81,8 @@ EvaluationResult read_result(BinaryReader& r) {
   e.final_pose_initial = read_pose(r);
   read_fixed(r, e.duty_factor);
   read_fixed(r, e.body_orientation);
+  e.max_joint_speed = r.value<double>();
+  e.max_joint_torque = r.value<double>();
   e.steps = r.value<std::int64_t>();
   e.mean_contacts = r.value<double>();
   return e;

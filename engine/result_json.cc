@@ -22,6 +22,8 @@ nlohmann::json result_to_json(const EvaluationResult& r) {
       {"body_orientation", r.body_orientation},
       {"steps", r.steps},
       {"mean_contacts", r.mean_contacts},
+      {"max_joint_speed", r.max_joint_speed},
+      {"max_joint_torque", r.max_joint_torque},
       {"streams", streams},
   };
   if (!r.valid()) j["reason"] = r.reason;

@@ -22,7 +22,8 @@ std::string controllers_csv(const TimestepComparison& t) {
   std::string csv =
       "index,mujoco_status,dart_status,mujoco_x,mujoco_y,mujoco_yaw,dart_x,dart_y,dart_yaw,"
       "dx,dy,dyaw,final_distance,trajectory_rms,mujoco_duty,dart_duty,duty_difference,"
-      "same_cell_navigation,same_cell_forward,same_cell_halfroll\n";
+      "same_cell_navigation,same_cell_forward,same_cell_halfroll,mujoco_max_joint_speed,"
+      "dart_max_joint_speed,mujoco_max_joint_torque,dart_max_joint_torque\n";
   for (std::size_t i = 0; i < t.mujoco.size(); ++i) {
     const auto& a = t.mujoco[i];
     const auto& b = t.dart[i];
@@ -47,7 +48,9 @@ std::string controllers_csv(const TimestepComparison& t) {
     }
     row << table_number(duty(a)) << ',' << table_number(duty(b)) << ','
         << (c.both_valid ? table_number(c.duty_difference) : "") << ',' << c.same_cell[0] << ','
-        << c.same_cell[1] << ',' << c.same_cell[2] << '\n';
+        << c.same_cell[1] << ',' << c.same_cell[2] << ',' << table_number(a.max_joint_speed) << ','
+        << table_number(b.max_joint_speed) << ',' << table_number(a.max_joint_torque) << ','
+        << table_number(b.max_joint_torque) << '\n';
     csv += row.str();
   }
   return csv;
@@ -77,6 +80,10 @@ std::string compare_summary(const CompareReport& r) {
       << "; KS statistic final x " << table_number(c.overlap.ks_final_x, 3) << ", y "
       << table_number(c.overlap.ks_final_y, 3) << ", duty " << table_number(c.overlap.ks_duty, 3)
       << "\n"
+      << "- servos: largest joint speed MuJoCo " << table_number(c.a.max_joint_speed, 3)
+      << " rad/s, DART " << table_number(c.b.max_joint_speed, 3)
+      << " rad/s; largest actuator force MuJoCo " << table_number(c.a.max_joint_torque, 3)
+      << " N·m, DART " << table_number(c.b.max_joint_torque, 3) << " N·m\n"
       << "- navigation grid (50 x 50): MuJoCo fills " << c.a.cells[0] << " cells, DART "
       << c.b.cells[0] << ", overlap (Jaccard) " << table_number(c.overlap.cell_jaccard[0], 3)
       << "\n"
@@ -111,7 +118,7 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
                       {"timesteps", nlohmann::json::array()}};
   std::string distributions =
       "timestep,engine,valid,mean_x,mean_y,std_x,std_y,mean_distance,mean_duty,"
-      "cells_navigation,cells_forward,cells_halfroll\n";
+      "max_joint_speed,max_joint_torque,cells_navigation,cells_forward,cells_halfroll\n";
   std::string speed =
       "timestep,mujoco_steps_per_s,dart_steps_per_s,ratio,mujoco_evals_per_s,dart_evals_per_s\n";
   std::string reference = "timestep,name,quantity,unit,expected,mujoco,dart,tolerance,passes\n";
@@ -143,7 +150,8 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
                        "," + table_number(d->mean_x) + "," + table_number(d->mean_y) + "," +
                        table_number(d->std_x) + "," + table_number(d->std_y) + "," +
                        table_number(d->mean_distance) + "," + table_number(d->mean_duty) + "," +
-                       std::to_string(d->cells[0]) + "," + std::to_string(d->cells[1]) + "," +
+                       table_number(d->max_joint_speed) + "," + table_number(d->max_joint_torque) +
+                       "," + std::to_string(d->cells[0]) + "," + std::to_string(d->cells[1]) + "," +
                        std::to_string(d->cells[2]) + "\n";
     }
     speed += table_number(t.timestep) + "," + table_number(t.speed.mujoco_steps_per_s) + "," +

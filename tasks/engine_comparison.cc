@@ -41,6 +41,8 @@ Distribution distribution_of(const std::vector<EvaluationResult>& results) {
     syy += y * y;
     d.mean_distance += std::hypot(r.final_pose_initial.x, r.final_pose_initial.y);
     d.mean_duty += mean_duty(r);
+    d.max_joint_speed = std::max(d.max_joint_speed, r.max_joint_speed);
+    d.max_joint_torque = std::max(d.max_joint_torque, r.max_joint_torque);
     const auto c = descriptor_cells(r);
     for (int t = 0; t < 3; ++t) {
       if (c[t] >= 0) cells[t].insert(c[t]);
@@ -174,6 +176,8 @@ nlohmann::json to_json(const SetComparison& c) {
                           {"std_y", d.std_y},
                           {"mean_distance", d.mean_distance},
                           {"mean_duty_factor", d.mean_duty},
+                          {"max_joint_speed", d.max_joint_speed},
+                          {"max_joint_torque", d.max_joint_torque},
                           {"cells", cells}};
   };
   nlohmann::json jaccard, same;

@@ -37,7 +37,8 @@ struct Distribution {
   double mean_x = 0, mean_y = 0, std_x = 0, std_y = 0;  // final position, world frame
   double mean_distance = 0;                             // from the start
   double mean_duty = 0;
-  std::array<int, 3> cells{};  // distinct cells filled, per task grid
+  double max_joint_speed = 0, max_joint_torque = 0;  // largest over the set (rad/s, N·m)
+  std::array<int, 3> cells{};                        // distinct cells filled, per task grid
 };
 
 // how two distributions overlap

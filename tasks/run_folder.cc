@@ -119,6 +119,8 @@ void write_archive_folder(const std::string& dir, const Archive& a, const Releva
       "fraction of steps each foot touches the floor");
   put("body_orientation", npy_bytes(feature(kFeatureBodyOrientation, 6), {n, 6}), {n, 6}, "float64",
       "fractions of time roll, pitch, yaw are above +0.005 pi / below -0.005 pi");
+  put("servo_extremes", npy_bytes(feature(kFeatureServoExtremes, 2), {n, 2}), {n, 2}, "float64",
+      "largest joint speed (rad/s) and actuator force (N m) over the episode");
   put("observations",
       npy_bytes(rows_of(a, o, [](const Individual& e) { return e.observation; }), {n, o}), {n, o},
       "float64", "sensory streams, (18 x 30) stream-major per row");
@@ -141,8 +143,8 @@ void write_archive_folder(const std::string& dir, const Archive& a, const Releva
     csv += text;
   };
   for (int l = 0; l < 6; ++l) cell("duty_factor_" + std::to_string(l));
-  for (const char* o6 :
-       {"roll_above", "roll_below", "pitch_above", "pitch_below", "yaw_above", "yaw_below"})
+  for (const char* o6 : {"roll_above", "roll_below", "pitch_above", "pitch_below", "yaw_above",
+                         "yaw_below", "max_joint_speed", "max_joint_torque"})
     cell(o6);
   for (std::size_t k = 0; k < d; ++k) cell("descriptor_" + std::to_string(k));
   csv += '\n';
@@ -153,7 +155,7 @@ void write_archive_folder(const std::string& dir, const Archive& a, const Releva
     cell(number(e.fitness));
     cell(std::to_string(member[i]));
     for (int k : {0, 1, 2, 3, 4, 5, 6, 7, 11}) cell(number(f[kFeatureFinalPose + k]));
-    for (int k = 0; k < 12; ++k) cell(number(f[kFeatureDutyFactor + k]));
+    for (int k = 0; k < 14; ++k) cell(number(f[kFeatureDutyFactor + k]));
     for (std::size_t k = 0; k < d; ++k) cell(number(descriptors[i * d + k]));
     csv += '\n';
   }
@@ -174,8 +176,9 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
   const NpyArray genomes = load("genomes"), descriptors = load("descriptors"),
                  fitness = load("fitness"), pose = load("final_pose"),
                  pose_initial = load("final_pose_initial"), duty = load("duty_factor"),
-                 orientation = load("body_orientation"), observations = load("observations"),
-                 ids = load("ids"), in_buffer = load("in_buffer");
+                 orientation = load("body_orientation"), extremes = load("servo_extremes"),
+                 observations = load("observations"), ids = load("ids"),
+                 in_buffer = load("in_buffer");
   const std::size_t n = genomes.rows();
   using Field = std::tuple<const char*, const NpyArray*, std::size_t>;  // width 0: any
   for (const auto& [name, a, width] :
@@ -185,6 +188,7 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
                                     {"final_pose_initial", &pose_initial, 6},
                                     {"duty_factor", &duty, 6},
                                     {"body_orientation", &orientation, 6},
+                                    {"servo_extremes", &extremes, 2},
                                     {"observations", &observations, 0},
                                     {"ids", &ids, 1},
                                     {"in_buffer", &in_buffer, 1}}) {
@@ -212,6 +216,7 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
     std::copy_n(duty.values.begin() + i * 6, 6, e.features.begin() + kFeatureDutyFactor);
     std::copy_n(orientation.values.begin() + i * 6, 6,
                 e.features.begin() + kFeatureBodyOrientation);
+    std::copy_n(extremes.values.begin() + i * 2, 2, e.features.begin() + kFeatureServoExtremes);
     e.fitness = fitness.values[i];
     e.id = static_cast<std::int64_t>(ids.values[i]);
     for (std::size_t k = 0; k < d; ++k) r.descriptors(i, k) = descriptors.values[i * d + k];

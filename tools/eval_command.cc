@@ -60,13 +60,15 @@ int run_eval(const EvalOptions& o) {
 
   // summary
   long valid = 0, steps = 0;
-  double best_x = -1e300, mean_x = 0;
+  double best_x = -1e300, mean_x = 0, max_speed = 0, max_torque = 0;
   for (const auto& res : results) {
     steps += res.steps;
     if (!res.valid()) continue;
     ++valid;
     mean_x += res.final_pose.x;
     best_x = std::max(best_x, res.final_pose.x);
+    max_speed = std::max(max_speed, res.max_joint_speed);
+    max_torque = std::max(max_torque, res.max_joint_torque);
   }
   nlohmann::json summary = {
       {"model", o.model},
@@ -81,6 +83,8 @@ int run_eval(const EvalOptions& o) {
       {"steps_per_s", steps / wall},
       {"mean_final_x", valid ? mean_x / valid : 0.0},
       {"best_final_x", valid ? best_x : 0.0},
+      {"max_joint_speed", max_speed},    // rad/s, over valid episodes, joints and steps
+      {"max_joint_torque", max_torque},  // N·m, the servos' largest force
   };
   if (o.summary && o.out.empty()) {
     std::cout << summary.dump(2) << "\n";

@@ -42,6 +42,8 @@ EvaluationResult full_result(std::int64_t index, Status status) {
   e.final_pose_initial = {-1.5, 2.25, -0.125, -0.1, 0.2, -3.0};
   for (int l = 0; l < kLegs; ++l) e.duty_factor[l] = 0.1 * (l + 1) + index;
   for (int k = 0; k < 6; ++k) e.body_orientation[k] = 0.01 * (k + 3) - index;
+  e.max_joint_speed = 5.0 - 0.125 * index;
+  e.max_joint_torque = 4.0 - 0.25 * index;
   e.steps = 600 + index;
   e.mean_contacts = 3.75 + index;
   return e;
@@ -58,6 +60,8 @@ void expect_same(const EvaluationResult& a, const EvaluationResult& b) {
   expect_same(a.body_orientation, b.body_orientation);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_TRUE(same_bits(a.mean_contacts, b.mean_contacts));
+  EXPECT_TRUE(same_bits(a.max_joint_speed, b.max_joint_speed));
+  EXPECT_TRUE(same_bits(a.max_joint_torque, b.max_joint_torque));
 }
 
 TEST(MpiMessagesTest, ResultsRoundTripEveryFieldOfEveryStatus) {
