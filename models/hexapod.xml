@@ -17,13 +17,14 @@
   </visual>
 
   <default>
-    <!-- servo (engine/servo.h): every physics step the engine commands the velocity
+    <!-- servo (engine/servo.h, engine/servo_step.h): every physics step the engine commands
          servo_step_fraction * (q_target - q) / dt, clipped to ctrlrange (the 5 rad/s velocity
-         limit), and holds it within forcerange (the 4 N·m effort limit) with the joint's
-         friction-loss row, aimed at the command each step (engine/servo_step.h): frictionloss
-         only makes MuJoCo create that row, solimpfriction sets how much of the command a step
-         reaches (99.9 %, harder than the contacts, as DART's servo row is hard). kv is for programs stepping this file with plain mj_step; ruda does not
-         use it. No damping, no armature: the lab's URDF has none -->
+         limit), and holds it within forcerange (the 4 N·m effort limit) with each joint's
+         friction-loss row, aimed at the command every step: frictionloss only makes MuJoCo
+         create the row, solimpfriction sets how much of the command a step reaches (99.9 %).
+         ruda does not use kv; a program stepping this file with plain mj_step gets 4 N·m of
+         dry friction on each joint instead of the servo. No damping, no armature: the lab's
+         URDF has none -->
     <joint type="hinge" range="-1.5708 1.5708" damping="0" armature="0" frictionloss="4"
            solimpfriction="0.999 0.999 0.001"/>
     <velocity kv="0.05" ctrlrange="-5 5" forcerange="-4 4"/>

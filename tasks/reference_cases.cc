@@ -1,5 +1,7 @@
 #include "tasks/reference_cases.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -7,7 +9,9 @@
 #include "engine/controller.h"
 #include "engine/dart_backend.h"
 #include "engine/dart_evaluator.h"
+#include "engine/episode.h"
 #include "engine/mujoco_model.h"
+#include "engine/servo_step.h"
 
 namespace ruda {
 namespace {
@@ -123,12 +127,56 @@ ReferenceCase swinging_leg(double dt, const std::string& collision) {
   return c;
 }
 
+ReferenceCase servo_in_the_air(const mjModel* hexapod, double dt, const std::string& collision) {
+  // the hexapod 2 m above the floor: no contact, so what differs is the servo alone. every joint
+  // swings between +-6 dt rad, flipping every 0.1 s, by the servo law at every step: commands
+  // stay below the velocity limit (at the limit DART 6.12 swaps the servo for its velocity-limit
+  // row: README "Where the engines agree")
+  ModelPtr m = with_timestep(hexapod, dt);
+  const EpisodePlan plan = make_episode_plan(m.get());
+  m->qpos0[plan.layout.root_qpos + 2] = 2.0;
+  DataPtr d = make_data(m.get());
+  mj_resetData(m.get(), d.get());
+  ServoWorkspace workspace;
+  auto sim = make_dart_model(m.get(), {dt, collision})->make_simulator();
+  sim->reset();
+  sim->prepare();
+  const int steps = static_cast<int>(std::lround(0.4 / dt));
+  // a flip asks 2 a / (pi dt) = 3.8 rad/s: below the 5 rad/s limit at any timestep
+  const double amplitude = 6 * dt;  // rad
+  std::array<double, kServos> targets{};
+  double worst = 0;
+  for (int i = 0; i < steps; ++i) {
+    const double side = (i * dt < 0.1 || (i * dt >= 0.2 && i * dt < 0.3)) ? 1.0 : -1.0;
+    for (int k = 0; k < kServos; ++k) targets[k] = amplitude * (k % 3 == 1 ? -side : side);
+    servo_commands(plan.servo, targets.data(), d->qpos, dt, d->ctrl);
+    servo_step(m.get(), d.get(), plan.servo, workspace);
+    servo_commands(plan.servo, targets.data(), sim->qpos(), dt, sim->ctrl());
+    sim->step();
+    for (int k = 0; k < kServos; ++k) {
+      const int q = plan.servo.qpos[k];
+      worst = std::max(worst, std::abs(d->qpos[q] - sim->qpos()[q]));
+    }
+  }
+  ReferenceCase c = named_case("servo in the air",
+                               "largest joint-angle gap over 0.4 s of +-6 dt rad swings", "rad");
+  c.expected = 0;
+  c.mujoco = worst;
+  c.dart = 0;
+  c.tolerance = 0.001;
+  c.passes = worst <= c.tolerance;
+  c.note =
+      "the MuJoCo servo (friction row, 99.9 % of the command a step) against DART's "
+      "Joint::SERVO, no contact, commands below the velocity limit";
+  return c;
+}
+
 }  // namespace
 
 std::vector<ReferenceCase> run_reference_cases(const mjModel* hexapod, double timestep,
                                                const std::string& collision) {
   return {free_fall(timestep, collision), standing(hexapod, timestep, collision),
-          swinging_leg(timestep, collision)};
+          swinging_leg(timestep, collision), servo_in_the_air(hexapod, timestep, collision)};
 }
 
 nlohmann::json to_json(const ReferenceCase& c) {

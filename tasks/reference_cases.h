@@ -4,6 +4,8 @@
 //   standing        the hexapod under neutral control for 3 s: the torso's settling height
 //   swinging leg    a femur-tibia leg hinged to the world, no contact, no damping, released at
 //                   1 rad: relative drift of total energy over 5 s
+//   servo in the air  the hexapod far above the floor, every joint swung +-6 dt rad by the
+//                   servo: the largest joint-angle gap between the engines (the servo alone)
 #pragma once
 
 #include <mujoco/mujoco.h>
