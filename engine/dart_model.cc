@@ -171,11 +171,10 @@ class DartSimulator final : public EpisodeSimulator {
   double* ctrl() override { return ctrl_.data(); }
   double time() const override { return world_->getTime(); }
 
-  // a servo's force: the joint's constraint impulse of the last step over the timestep, which
-  // sums the servo's row and the limits' (position and velocity, enforced with unbounded
-  // force); clipped to the effort range, that is the servo's share whenever a velocity limit
-  // holds the joint (the servo then pushes with its effort against the load) and exact without
-  // a limit; only while a joint presses into a position limit can the servo's share be lower
+  // a servo's force: the joint's constraint impulse of the last step over the timestep,
+  // clipped to the effort range. DART 6.12 gives each joint one constraint row: the servo's,
+  // or while the joint is at a position or velocity limit the limit's, whose force is unbounded
+  // and which replaces the servo for that step; clipped, such a step reads as the effort
   double actuator_force(int a) const override {
     const Actuator& act = t_.actuators.at(a);
     if (!act.servo) return force_.empty() ? 0.0 : force_[act.dof];

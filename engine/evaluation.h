@@ -61,7 +61,7 @@ struct EvaluationResult {
   double max_joint_speed = 0;
   double max_joint_torque = 0;
 
-  std::int64_t steps = 0;    // mj_step calls made
+  std::int64_t steps = 0;    // physics steps made
   double mean_contacts = 0;  // contacts per step, averaged over the episode
 
   bool valid() const { return status == Status::kValid; }

@@ -1,4 +1,4 @@
-// ruda bench: engine throughput against bare mj_step, and the timestep convergence study.
+// ruda bench: engine throughput against bare stepping, and the timestep convergence study.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -71,15 +71,15 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
   }
   std::printf("model            %s (timestep %g s)\n", o.model.c_str(), r.timestep);
   std::printf("threads          %d (%s)\n", r.threads, machine_description().c_str());
-  std::printf("engine           %.0f mj_step/s  %.1f evaluations/s  %.2f contacts/step\n",
+  std::printf("engine           %.0f steps/s  %.1f evaluations/s  %.2f contacts/step\n",
               r.steps_per_s, r.evals_per_s, r.contacts_per_step);
-  std::printf("bare mj_step     %.0f mj_step/s  %.2f contacts/step\n", r.bare_steps_per_s,
+  std::printf("bare servo step  %.0f steps/s  %.2f contacts/step\n", r.bare_steps_per_s,
               r.bare_contacts_per_step);
   if (o.testspeed) {
     std::printf("mujoco-testspeed %.0f mj_step/s  (%s 20000 %d; no flush-to-zero)\n",
                 r.testspeed_steps_per_s, o.model.c_str(), r.threads);
   }
-  std::printf("engine, neutral  %.0f mj_step/s  %.2f contacts/step (the bare loop's workload)\n",
+  std::printf("engine, neutral  %.0f steps/s  %.2f contacts/step (the bare loop's workload)\n",
               r.neutral_steps_per_s, r.neutral_contacts_per_step);
   std::printf(
       "ratio            %.3f random / bare, %.3f neutral / bare (medians of %d alternating "
@@ -237,7 +237,7 @@ int run_render(const BenchOptions& o, const mjModel* m) {
 CommandAction add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand(
-      "bench", "measure evaluations/s against bare mj_step, or run the timestep study");
+      "bench", "measure evaluations/s against bare stepping, or run the timestep study");
   add_threads_option(sub, o->threads);
   add_model_option(sub, o->model);
   sub->add_flag("--json", o->json, "print one JSON object");
