@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/mujoco_model.h"
+
 namespace ruda {
 namespace {
 
@@ -10,15 +12,19 @@ double command(const mjData* d, const ServoParameters& s, int k) {
   return std::clamp(d->ctrl[s.actuator[k]], s.velocity_lo[k], s.velocity_hi[k]);
 }
 
-// each servo's friction row (mj_makeConstraint puts one per dof with friction loss)
-void find_rows(const mjData* d, const ServoParameters& s, std::vector<int>& row) {
-  row.assign(kServos, -1);
+// each servo's friction row: mj_makeConstraint puts one per dof with friction loss, after the
+// equality rows and before every other kind
+void find_rows(const mjModel* m, const mjData* d, const ServoParameters& s, ServoWorkspace& w) {
+  w.row_of_dof.assign(m->nv, -1);
   for (int r = 0; r < d->nefc; ++r) {
-    if (d->efc_type[r] != mjCNSTR_FRICTION_DOF) continue;
-    for (int k = 0; k < kServos; ++k) {
-      if (d->efc_id[r] == s.qvel[k]) row[k] = r;
+    if (d->efc_type[r] == mjCNSTR_FRICTION_DOF) {
+      w.row_of_dof[d->efc_id[r]] = r;
+    } else if (d->efc_type[r] != mjCNSTR_EQUALITY) {
+      break;
     }
   }
+  w.row.resize(kServos);
+  for (int k = 0; k < kServos; ++k) w.row[k] = w.row_of_dof[s.qvel[k]];
 }
 
 }  // namespace
@@ -30,8 +36,13 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
   mj_checkVel(m, d);
   mj_fwdPosition(m, d);
   mj_fwdVelocity(m, d);
-  find_rows(d, s, w.row);
-  if (d->warning[mjWARN_CNSTRFULL].number) return;  // rows missing: the episode stops here
+  find_rows(m, d, s, w);
+  for (int r : w.row) {
+    if (r >= 0) continue;
+    // rows left out when the constraint capacity is full (warned: the episode stops there)
+    if (d->warning[mjWARN_CNSTRFULL].number) return;
+    throw MujocoError("a servo's friction row is missing (a joint without frictionloss?)");
+  }
 
   // the servos' rows: reach the command within the step, within the effort limits; MuJoCo's
   // own actuator law is not applied

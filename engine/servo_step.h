@@ -35,6 +35,7 @@ namespace ruda {
 struct ServoWorkspace {
   std::vector<mjtNum> warmstart;  // (nv) the solver's warm start at the step's start
   std::vector<int> row;           // (kServos) each servo's friction row in the current step
+  std::vector<int> row_of_dof;    // (nv) scratch for finding them
   long held_steps = 0;            // steps in which a velocity limit held a joint
 };
 

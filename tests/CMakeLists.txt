@@ -15,7 +15,9 @@ add_executable(engine_tests
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine Eigen3::Eigen GTest::gtest_main)
-gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# timeouts sized for the lab's servo, whose solver makes an episode about 3x the position
+# servo's (README "Speed"), and for the sanitizer builds, 2-3x slower again
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # rendering: OSMesa, PNG and ffmpeg
 add_executable(render_tests
@@ -26,14 +28,14 @@ add_executable(render_tests
 )
 target_include_directories(render_tests PRIVATE ${CMAKE_SOURCE_DIR} ${LODEPNG_INCLUDE_DIR})
 target_link_libraries(render_tests PRIVATE ruda_tasks_render ${LODEPNG_LIBRARY} GTest::gtest_main)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # the DART backend, when it is built
 if(TARGET ruda_dart)
   add_executable(dart_tests engine/dart_backend_test.cc)
   target_include_directories(dart_tests PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(dart_tests PRIVATE ruda_engine GTest::gtest_main)
-  gtest_discover_tests(dart_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(dart_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()
 
 # QD suites: no physics
@@ -68,7 +70,7 @@ add_executable(tasks_tests
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
-gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
 
 # fuzz targets, one per reader of outside input (tests/fuzz): every build replays their corpora
 # (seeds, inputs the fuzzer found interesting, crash reproducers); with RUDA_FUZZ they are
@@ -138,7 +140,7 @@ if(MPIEXEC_EXECUTABLE)
   foreach(mode equal faults sweep)
     add_test(NAME cli.mpi_${mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/mpi_test.sh ${RUDA_BIN} ${mode})
-    set_tests_properties(cli.mpi_${mode} PROPERTIES TIMEOUT 600)
+    set_tests_properties(cli.mpi_${mode} PROPERTIES TIMEOUT 1800)
   endforeach()
 endif()
 # reliability: a campaign of SIGKILLs (during checkpoint writes too), SIGINT and SIGTERM, a
@@ -146,16 +148,19 @@ endif()
 # memory and steady throughput (tools/soak.sh; alone, since it judges throughput)
 add_test(NAME cli.run_fault_injection
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_injection_test.sh ${RUDA_BIN})
-set_tests_properties(cli.run_fault_injection PROPERTIES TIMEOUT 900)
+set_tests_properties(cli.run_fault_injection PROPERTIES TIMEOUT 2700)
 if(NOT RUDA_SANITIZE)
+  # two minutes of R-MeS: with the lab's servo a minute of RUDA is ~25 iterations, and the
+  # auto-encoder's updates (iterations 10, 30) then fall inside the judged quarters, where their
+  # CPU time reads as a throughput drop; RUDA is soaked by tools/soak.sh's longer runs
   add_test(NAME cli.soak
-           COMMAND bash -c "rm -rf \"$1\" && \"$0\" --minutes 1 --ruda \"$2\" --out \"$1\""
+           COMMAND bash -c "rm -rf \"$1\" && \"$0\" --minutes 2 --variant rmes --ruda \"$2\" --out \"$1\""
                    ${CMAKE_SOURCE_DIR}/tools/soak.sh ${CMAKE_CURRENT_BINARY_DIR}/soak ${RUDA_BIN})
   set_tests_properties(cli.soak PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
 endif()
 add_test(NAME cli.run_killed_and_resumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN})
-set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 600)
+set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 1800)
 
 # ruda render: a small run to render from (prepared once), the files it writes, and bad input
 set(RENDER_RUN ${CMAKE_CURRENT_BINARY_DIR}/render-run)
@@ -228,7 +233,7 @@ endif()
 # ruda sweep and ruda analyze on a tiny grid of real runs
 add_test(NAME cli.sweep_and_analyze
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_analyze_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)
-set_tests_properties(cli.sweep_and_analyze PROPERTIES TIMEOUT 600)
+set_tests_properties(cli.sweep_and_analyze PROPERTIES TIMEOUT 1800)
 add_test(NAME cli.analyze_needs_runs COMMAND ${RUDA_BIN} analyze)
 set_tests_properties(cli.analyze_needs_runs PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.sweep_unknown_variant COMMAND ${RUDA_BIN} sweep --variants ruda,nope --out ${CMAKE_CURRENT_BINARY_DIR}/never)

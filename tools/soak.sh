@@ -14,8 +14,9 @@
 # and ruda's own output in ruda.log. Prints a short report;
 # exit status 0 when it passes, 1 when it fails, 2 on a usage or set-up error. Needs no terminal.
 #
-#   tools/soak.sh [--minutes M] [--out DIR] [--ruda PATH] [--interval S]
+#   tools/soak.sh [--minutes M] [--variant V] [--out DIR] [--ruda PATH] [--interval S]
 #     --minutes   length of the run (default 2, CI-sized; use 30 or more for a real soak)
+#     --variant   the QD variant (default ruda; CI's short soak uses rmes, see tests/CMakeLists)
 #     --out       a new or empty folder (default results/soak-YYYYmmdd-HHMMSS)
 #     --ruda      the binary (default build/ruda of this tree)
 #     --interval  seconds between samples (default: the run's length / 60, within 1 ... 10)
@@ -23,6 +24,7 @@ set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
 minutes=2
+variant=ruda
 out=""
 ruda="$here/build/ruda"
 interval=""
@@ -33,6 +35,7 @@ usage() {
 while [ $# -gt 0 ]; do
   case $1 in
     --minutes) minutes=${2:?}; shift 2 ;;
+    --variant) variant=${2:?}; shift 2 ;;
     --out) out=${2:?}; shift 2 ;;
     --ruda) ruda=${2:?}; shift 2 ;;
     --interval) interval=${2:?}; shift 2 ;;
@@ -61,7 +64,7 @@ mkdir -p "$out"
 # The run is stopped long before its last iteration; checkpoints keep their default cadence.
 target=200
 cat > "$out/config.json" <<JSON
-{"task": "forward", "variant": "ruda", "iterations": 1000000, "batch_size": 32,
+{"task": "forward", "variant": "$variant", "iterations": 1000000, "batch_size": 32,
  "target_size": $target, "alpha": 1.25e-4, "seed": 1}
 JSON
 
@@ -89,7 +92,7 @@ stop_ruda() {
 trap stop_ruda EXIT
 t0=$(date +%s.%N)
 elapsed() { awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
-echo "soak: $minutes min of ruda run (forward, ruda, target $target), pid $pid, sampled every" \
+echo "soak: $minutes min of ruda run (forward, $variant, target $target), pid $pid, sampled every" \
   "${interval}s, into $out"
 
 progress="$out/run/progress.csv"
