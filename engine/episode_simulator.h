@@ -32,7 +32,7 @@ class EpisodeSimulator {
 
   // after a step: which feet touch the floor; returns the number of contacts
   virtual int contacts(std::array<bool, kLegs>& foot_on_floor) const = 0;
-  // after a step: the force actuator a exerted during it (N·m), as the integrator realised it
+  // after a step: the force actuator a exerted during it (N·m; a servo: within its effort)
   virtual double actuator_force(int a) const = 0;
   // after a step: numerical trouble the engine reported, as a status (kValid: none)
   virtual Status trouble(std::string* reason) const = 0;

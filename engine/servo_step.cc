@@ -84,8 +84,12 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
     mj_fwdConstraint(m, d);
   }
   w.held_steps += held_any;
-  mj_checkAcc(m, d);  // a bad acceleration resets d and counts the warning, as mj_step does
-  if (d->warning[mjWARN_BADQACC].number) return;
+  for (int i = 0; i < nv; ++i) {
+    if (mju_isBad(d->qacc[i])) {
+      mj_checkAcc(m, d);  // resets d and counts the warning, as mj_step does
+      return;
+    }
+  }
 
   // the servo's force: its row's, or its effort where a velocity limit supplies the rest
   for (int k = 0; k < kServos; ++k) {

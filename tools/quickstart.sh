@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up on a fresh Debian bookworm machine, builds, and runs a small real
-# experiment: RUDA on the moving-forward task for 100 iterations (about two minutes on 2 cores),
+# experiment: RUDA on the moving-forward task for 100 iterations (about ten minutes on 2 cores),
 # then renders its best behaviour to video. Prints where its results are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
