@@ -66,10 +66,10 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
       const int r = w.row[k];
       if (d->efc_frictionloss[r] == kHeldForceBound) continue;
       const double v = d->qvel[s.qvel[k]], v_end = v + h * d->qacc[s.qvel[k]];
-      const double slack = kVelocityLimitSlack * s.velocity_hi[k];
-      const double limit = v_end > s.velocity_hi[k] + slack   ? s.velocity_hi[k]
-                           : v_end < s.velocity_lo[k] - slack ? s.velocity_lo[k]
-                                                              : v_end;
+      // each side's slack a fraction of its own limit (ctrlrange need not be symmetric)
+      const double hi = s.velocity_hi[k] * (1 + kVelocityLimitSlack);
+      const double lo = s.velocity_lo[k] * (1 + kVelocityLimitSlack);
+      const double limit = v_end > hi ? s.velocity_hi[k] : v_end < lo ? s.velocity_lo[k] : v_end;
       if (limit == v_end) continue;
       d->efc_aref[r] = (limit - v) / h;
       d->efc_frictionloss[r] = kHeldForceBound;
