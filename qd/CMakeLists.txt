@@ -1,6 +1,7 @@
 add_library(ruda_qd STATIC
   archive.cc
   container_size_control.cc
+  descriptor_normalisation.cc
   descriptor_source.cc
   conv_autoencoder.cc
   encoder.cc

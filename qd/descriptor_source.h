@@ -1,6 +1,7 @@
 // Where descriptors come from: learned by an encoder, the mean of each observation stream, or
-// hand-coded by the task. The QD loop asks a source to describe individuals and, for learned
-// ones, to learn from the archive when an update is due.
+// hand-coded by the task. The QD loop asks a source to describe individuals, to fit itself to the
+// container before it describes (a normalised source's statistics: descriptor_normalisation.h)
+// and, for learned ones, to learn from the archive when an update is due.
 #pragma once
 
 #include <memory>
@@ -23,6 +24,10 @@ class DescriptorSource {
   virtual TrainingReport learn(const std::vector<const Individual*>&, Rng&) { return {}; }
   // true once descriptors can be computed (a learned source needs a first update)
   virtual bool ready() const { return true; }
+  // fits what a descriptor depends on besides its individual to the container's members;
+  // returns true when that changed the descriptors describe gives (a source that depends on
+  // nothing else returns false)
+  virtual bool fit_to_container(const std::vector<const Individual*>&) { return false; }
 };
 
 // pointers to each of individuals, in order (what describe and learn take)

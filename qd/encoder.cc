@@ -6,7 +6,8 @@ void FeatureScaling::fit(const RowMatrix& rows, double offset) {
   const double n = static_cast<double>(rows.rows());
   mean = rows.colwise().mean().transpose();
   Eigen::VectorXd var = (rows.rowwise() - mean.transpose()).colwise().squaredNorm().transpose() / n;
-  scale = (var.array().sqrt() + offset).inverse().matrix();
+  const Eigen::ArrayXd spread = var.array().sqrt() + offset;
+  scale = (spread > 0).select(spread.inverse(), 1.0).matrix();
 }
 
 RowMatrix FeatureScaling::apply(const RowMatrix& rows) const {

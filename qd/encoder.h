@@ -18,9 +18,13 @@ struct TrainingReport {
   double seconds = 0;
 };
 
-// per-feature z-score: (x - mean) / (std + offset), fitted anew at every training
+// per-feature z-score: (x - mean) / (std + offset), std the population's (divided by n), as the
+// lab's RescaleFeature (AURORA, cpp/modifier/preprocessor.hpp). The encoders fit it to their
+// inputs at every training (offset 1e-3); the descriptor normalisation to the container's
+// descriptors (offset 0), where a feature without spread is only centred (scale 1) rather than
+// divided by zero
 struct FeatureScaling {
-  Eigen::VectorXd mean, scale;  // scale = 1 / (std + offset)
+  Eigen::VectorXd mean, scale;  // scale = 1 / (std + offset), or 1 where that is 0
   void fit(const RowMatrix& rows, double offset = 1e-3);
   RowMatrix apply(const RowMatrix& rows) const;
   bool fitted() const { return mean.size() > 0; }

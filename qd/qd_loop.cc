@@ -71,6 +71,12 @@ std::vector<Individual> QdLoop::evaluate(const std::vector<Genome>& genomes,
 
 void QdLoop::insert(std::vector<Individual> individuals, IterationStats& stats) {
   if (individuals.empty()) return;
+  // described against the container they enter (against themselves when it is empty); the
+  // buffer follows the source's every change
+  if (source_.fit_to_container(archive_.empty() ? pointers_to(individuals) : elite_pointers()) &&
+      buffer_) {
+    buffer_->redescribe(source_);
+  }
   RowMatrix descriptors = source_.describe(pointers_to(individuals));
   if (archive_.empty()) {
     archive_.set_threshold(initial_threshold(descriptors, config_.size_control.target));
@@ -108,9 +114,22 @@ double QdLoop::typical_stretch(const RowMatrix& points) const {
   return *mid;
 }
 
-void QdLoop::redescribe_and_refill() {
-  if (archive_.empty()) return;
-  archive_.refill(source_.describe(elite_pointers()));
+RowMatrix QdLoop::describe_container(bool source_learned) {
+  const std::vector<const Individual*> elites = elite_pointers();
+  if ((source_.fit_to_container(elites) || source_learned) && buffer_) {
+    buffer_->redescribe(source_);
+  }
+  return source_.describe(elites);
+}
+
+std::size_t QdLoop::refill(RowMatrix descriptors) {
+  const std::size_t before = archive_.size();
+  return before - archive_.refill(std::move(descriptors));
+}
+
+std::size_t QdLoop::redescribe_and_refill() {
+  if (archive_.empty()) return 0;
+  return refill(describe_container(false));
 }
 
 IterationStats QdLoop::step() {
@@ -145,12 +164,11 @@ IterationStats QdLoop::step() {
     const double old_scale = initial_threshold(archive_.descriptors(), config_.size_control.target);
     stats.training = source_.learn(elite_pointers(), rng_);
     stats.encoder_updated = true;
-    if (buffer_) buffer_->redescribe(source_);
-    RowMatrix descriptors = source_.describe(elite_pointers());
+    RowMatrix descriptors = describe_container(true);
     // keep the density size control has found, in the new descriptors' scale
     const double new_scale = initial_threshold(descriptors, config_.size_control.target);
     archive_.set_threshold(archive_.threshold() * new_scale / old_scale);
-    archive_.refill(std::move(descriptors));
+    stats.lost_at_refill += refill(std::move(descriptors));
     stats.refilled = true;
     stats.encoder_seconds += since(te);
   }
@@ -160,7 +178,7 @@ IterationStats QdLoop::step() {
   archive_.set_threshold(
       next_threshold(archive_.threshold(), archive_.size(), config_.size_control));
   if (refill_due(iteration_, config_.size_control) && !archive_.empty()) {
-    redescribe_and_refill();
+    stats.lost_at_refill += redescribe_and_refill();
     stats.refilled = true;
   }
   stats.archive_seconds += since(ta);

@@ -6,7 +6,11 @@
 //
 // Iteration 0 evaluates `initial_batches` batches of random genomes; a learned descriptor
 // source learns from them first (its update at iteration 0), and l starts from the bounding-box
-// rule (container_size_control.h). After an encoder update every elite is described anew, l is
+// rule (container_size_control.h). Before the offspring are described the source is fitted to
+// the container they enter (a normalised source's statistics, descriptor_normalisation.h; the
+// buffer re-described with them); before every refill, to the container itself, so a refill
+// re-describes every elite against the same statistics. After an encoder update every elite is
+// described anew, l is
 // rescaled by the change of the bounding-box rule between the old and the new descriptors (the
 // latent scale changes, the density size control has found should not), and the archive is
 // refilled. With relevance, the threshold is likewise multiplied by the ratio of the metric's
@@ -48,9 +52,10 @@ struct IterationStats {
   double offspring_novelty_mean = 0, offspring_novelty_max = 0;  // before insertion
   double fitness_mean = kNoFitness, fitness_max = kNoFitness;    // over the archive
   bool encoder_updated = false, refilled = false;
-  int relevant = -1;        // individuals the task solver pushed to the buffer (-1: not run)
-  TrainingReport training;  // when encoder_updated
-  double seconds = 0;       // the whole iteration
+  std::size_t lost_at_refill = 0;  // elites this iteration's refills dropped
+  int relevant = -1;               // individuals the task solver pushed to the buffer (-1: not run)
+  TrainingReport training;         // when encoder_updated
+  double seconds = 0;              // the whole iteration
   double evaluation_seconds = 0, archive_seconds = 0, encoder_seconds = 0;
   double evals_per_s = 0;
 };
@@ -98,8 +103,8 @@ class QdLoop {
     next_id_ = c.next_id;
   }
 
-  // describes every elite anew and refills the archive with them
-  void redescribe_and_refill();
+  // describes every elite anew and refills the archive with them; returns how many were lost
+  std::size_t redescribe_and_refill();
 
  private:
   std::vector<Genome> offspring();
@@ -107,6 +112,11 @@ class QdLoop {
   std::vector<Individual> evaluate(const std::vector<Genome>& genomes, IterationStats& stats);
   void insert(std::vector<Individual> individuals, IterationStats& stats);
   std::vector<const Individual*> elite_pointers() const;
+  // the elites' descriptors after the source is fitted to them; the buffer re-described when the
+  // source's descriptors changed (a refit, or source_learned)
+  RowMatrix describe_container(bool source_learned);
+  // refills the archive with descriptors; returns how many elites it lost
+  std::size_t refill(RowMatrix descriptors);
   // the median of the metric's stretch at points (1 when there are none)
   double typical_stretch(const RowMatrix& points) const;
 

@@ -13,6 +13,7 @@
 #include "engine/mpi_session.h"
 #include "engine/random_genomes.h"
 #include "qd/conv_autoencoder.h"
+#include "qd/descriptor_normalisation.h"
 #include "tasks/atomic_file.h"
 #include "tasks/checkpoint.h"
 #include "tasks/navigation_resimulation.h"
@@ -84,6 +85,9 @@ Experiment::Experiment(RunConfig config, std::string dir)
     source_ = std::make_unique<HandCodedDescriptors>(qd_task_.descriptor_dimension);
   } else {
     source_ = std::make_unique<MeanStreamDescriptors>(kStreams, kSamples);
+  }
+  if (config_.normalise_descriptors && variant_ != Variant::kHc) {
+    source_ = std::make_unique<NormalisedDescriptors>(std::move(source_));
   }
 
   if (variant_uses_relevance(variant_)) {
@@ -175,6 +179,7 @@ void Experiment::append_progress(const IterationStats& s, bool scored) {
       csv_number(s.encoder_updated ? s.training.train_loss : NAN) + "," +
       csv_number(s.encoder_updated ? s.training.validation_loss : NAN) + "," +
       (s.encoder_updated ? std::to_string(s.training.epochs) : "") + "," +
+      std::to_string(s.refilled ? 1 : 0) + "," + std::to_string(s.lost_at_refill) + "," +
       (s.relevant >= 0 ? std::to_string(s.relevant) : "") + "," + std::to_string(buffer_.size()) +
       "," + csv_number(scored ? task_score_ : NAN) + "," +
       csv_number(scored ? container_score_ : NAN) + "," + csv_number(s.evals_per_s) + "," +

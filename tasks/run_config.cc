@@ -116,6 +116,7 @@ const std::vector<Field>& fields() {
       integer("novelty_k", &RunConfig::novelty_k, 1, 10000),
       real("mutation_eta", &RunConfig::mutation_eta, 0, 1e6, true),
       real("mutation_rate", &RunConfig::mutation_rate, 0, 1),
+      boolean("normalise_descriptors", &RunConfig::normalise_descriptors),
       integer("buffer_size", &RunConfig::buffer_size, 1, 1'000'000),
       integer("relevance_k", &RunConfig::relevance_k, 1, 10000),
       integer("task_period", &RunConfig::task_period, 1, kBig),

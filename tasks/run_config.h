@@ -38,6 +38,11 @@ struct RunConfig {
   double mutation_eta = 10;
   double mutation_rate = 0.3;
 
+  // z-score learned and mean-stream descriptors over the container, as the lab's AURORA code
+  // does (qd/descriptor_normalisation.h); false: raw latents and stream means. HC's hand-coded
+  // descriptors are never normalised (neither are the lab's)
+  bool normalise_descriptors = true;
+
   int buffer_size = 200;
   int relevance_k = 15;
   int task_period = 10;

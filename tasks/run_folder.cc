@@ -46,7 +46,8 @@ const std::string& progress_header() {
   static const std::string h =
       "iteration,archive_size,threshold,evaluated,invalid,added,replaced,rejected,"
       "offspring_novelty_mean,offspring_novelty_max,fitness_mean,fitness_max,encoder_updated,"
-      "train_loss,validation_loss,encoder_epochs,relevant,buffer_size,task_score,"
+      "train_loss,validation_loss,encoder_epochs,refilled,lost_at_refill,relevant,buffer_size,task_"
+      "score,"
       "container_score,evals_per_s,seconds,evaluation_seconds,archive_seconds,encoder_seconds\n";
   return h;
 }

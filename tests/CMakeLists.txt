@@ -43,6 +43,7 @@ add_executable(qd_tests
   qd/archive_test.cc
   qd/container_size_control_test.cc
   qd/conv_autoencoder_test.cc
+  qd/descriptor_normalisation_test.cc
   qd/descriptor_source_test.cc
   qd/nn_layers_test.cc
   qd/pca_encoder_test.cc

@@ -18,9 +18,12 @@ tools/setup.sh
 stage "tests (Release)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-# the MPI fault tests (killed and stopped ranks, 100 s under ASan) and the kill campaign check
-# process behaviour, which the Release stage covers; the code paths they take run under the
-# sanitizers in the other tests
+# the MPI fault tests (killed and stopped ranks, 100 s under ASan), the kill campaigns (one run
+# killed and resumed, the fault injection), the MPI sweep and the soak check process behaviour
+# (exit codes, files left, throughput and memory over minutes), which the Release stage covers;
+# the code paths they take run under the sanitizers in the other tests (a resumed run:
+# ExperimentTest; MPI: cli.mpi_equal; a sweep: cli.sweep_and_analyze), and LSan checks leaks
+# where the soak would only see RSS
 stage "tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
 # -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers;
 # without -DNDEBUG, so Eigen's and our assertions are checked too
@@ -29,7 +32,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'cli.mpi_faults|cli.run_fault_injection'
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" \
+  -E 'cli.mpi_faults|cli.run_fault_injection|cli.run_killed_and_resumed|cli.mpi_sweep|cli.soak'
 
 # gcc's libgomp is invisible to ThreadSanitizer; clang with LLVM's libomp and its Archer tool
 # tells TSan about OpenMP's synchronisation

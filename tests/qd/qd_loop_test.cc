@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "qd/conv_autoencoder.h"
+#include "qd/descriptor_normalisation.h"
 #include "qd/pca_encoder.h"
 #include "tests/qd/synthetic_scorer.h"
 
@@ -68,24 +69,30 @@ TEST(QdLoopTest, HandCodedAndMeanStreamSourcesRunWithoutUpdates) {
 }
 
 TEST(QdLoopTest, OneSeedGivesTheSameArchiveWhateverTheThreadCount) {
-  std::vector<RowMatrix> archives;
-  for (int threads : {1, 2}) {
-    SyntheticScorer scorer;
-    scorer.use_fitness = false;
-    EuclideanMetric euclid;
-    AutoEncoderConfig ae;
-    ae.shape = {2, 10, 6, 3, 8, 2};
-    ae.max_epochs = 5;
-    ae.threads = threads;
-    Rng init(3);
-    LearnedDescriptors source(std::make_unique<ConvAutoEncoder>(ae, init));
-    QdLoop loop(synthetic_config(), scorer, source, euclid);
-    for (int i = 0; i < 35; ++i) loop.step();
-    archives.push_back(loop.archive().descriptors());
+  for (bool normalise : {false, true}) {
+    std::vector<RowMatrix> archives;
+    for (int threads : {1, 2}) {
+      SyntheticScorer scorer;
+      scorer.use_fitness = false;
+      EuclideanMetric euclid;
+      AutoEncoderConfig ae;
+      ae.shape = {2, 10, 6, 3, 8, 2};
+      ae.max_epochs = 5;
+      ae.threads = threads;
+      Rng init(3);
+      auto learned =
+          std::make_unique<LearnedDescriptors>(std::make_unique<ConvAutoEncoder>(ae, init));
+      std::unique_ptr<DescriptorSource> source = std::move(learned);
+      if (normalise) source = std::make_unique<NormalisedDescriptors>(std::move(source));
+      QdLoop loop(synthetic_config(), scorer, *source, euclid);
+      for (int i = 0; i < 35; ++i) loop.step();
+      archives.push_back(loop.archive().descriptors());
+    }
+    ASSERT_EQ(archives[0].rows(), archives[1].rows()) << "normalise " << normalise;
+    EXPECT_EQ(
+        std::memcmp(archives[0].data(), archives[1].data(), archives[0].size() * sizeof(double)), 0)
+        << "normalise " << normalise;
   }
-  ASSERT_EQ(archives[0].rows(), archives[1].rows());
-  EXPECT_EQ(
-      std::memcmp(archives[0].data(), archives[1].data(), archives[0].size() * sizeof(double)), 0);
 }
 
 }  // namespace

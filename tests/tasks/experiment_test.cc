@@ -57,6 +57,7 @@ TEST(ExperimentTest, EveryVariantOnEveryTaskRunsEndToEnd) {
       SCOPED_TRACE(std::string(task) + "/" + variant);
       RunConfig c = small_config(task, variant);
       c.iterations = 6;
+      c.batch_size = 8;  // 15 runs: the physics is what costs
       const std::string dir = fresh_folder(std::string(task) + "-" + variant);
       Experiment e(c, dir);
       e.start();
@@ -69,7 +70,7 @@ TEST(ExperimentTest, EveryVariantOnEveryTaskRunsEndToEnd) {
         EXPECT_TRUE(fs::exists(fs::path(dir) / "archive" / f)) << f;
       auto summary = nlohmann::json::parse(read_all(fs::path(dir) / "summary.json"));
       EXPECT_EQ(summary["iterations"], 6);
-      EXPECT_EQ(summary["evaluations"], 32 + 5 * 16);
+      EXPECT_EQ(summary["evaluations"], 16 + 5 * 8);
       EXPECT_TRUE(summary["task_score"].is_number());
       EXPECT_GT(summary["archive_size"].get<int>(), 0);
       // one header and one row per iteration
@@ -78,6 +79,32 @@ TEST(ExperimentTest, EveryVariantOnEveryTaskRunsEndToEnd) {
       const bool relevance = std::string(variant) == "ruda" || std::string(variant) == "rmes";
       EXPECT_EQ(summary["buffer_size"].get<int>() > 0, relevance);
       fs::remove_all(dir);
+    }
+  }
+}
+
+TEST(ExperimentTest, NormalisationChangesMeanStreamDescriptorsButNeverHandCodedOnes) {
+  for (const char* variant : {"mes", "hc"}) {
+    std::string descriptors[2];
+    for (bool normalise : {false, true}) {
+      RunConfig c = small_config("forward", variant);
+      c.iterations = 4;
+      c.batch_size = 8;
+      c.normalise_descriptors = normalise;
+      const std::string dir = fresh_folder(std::string("norm-") + variant);
+      Experiment e(c, dir);
+      e.start();
+      ASSERT_TRUE(e.run());
+      descriptors[normalise] = read_all(fs::path(dir) / "archive" / "descriptors.npy");
+      auto config = nlohmann::json::parse(read_all(fs::path(dir) / "config.json"));
+      EXPECT_EQ(config["normalise_descriptors"], normalise);
+      fs::remove_all(dir);
+    }
+    ASSERT_FALSE(descriptors[0].empty());
+    if (std::string(variant) == "hc") {
+      EXPECT_EQ(descriptors[0], descriptors[1]) << "hand-coded descriptors are never normalised";
+    } else {
+      EXPECT_NE(descriptors[0], descriptors[1]);
     }
   }
 }

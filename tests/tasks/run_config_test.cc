@@ -21,6 +21,8 @@ TEST(RunConfigTest, DefaultsAreThePapers) {
   EXPECT_EQ(c.batch_size, 128);
   EXPECT_EQ(c.buffer_size, 200);
   EXPECT_EQ(c.task_period, 10);
+  EXPECT_TRUE(c.normalise_descriptors);  // the lab's AURORA pipeline
+  EXPECT_EQ(c.to_json()["normalise_descriptors"], true);
   EXPECT_EQ(c.resolved_target(), 5000u);
   c.task = "navigation";
   EXPECT_EQ(c.resolved_target(), 1500u);
@@ -38,6 +40,8 @@ TEST(RunConfigTest, ErrorsNameTheKey) {
             "c.json: 'iterations' must be in [1, 1000000000], got 0");
   EXPECT_EQ(error_of(R"({"epsilon": 1.0})"), "c.json: 'epsilon' must be in (0, 1), got 1");
   EXPECT_EQ(error_of(R"({"alpha": "x"})"), "c.json: 'alpha' must be a number");
+  EXPECT_EQ(error_of(R"({"normalise_descriptors": 1})"),
+            "c.json: 'normalise_descriptors' must be true or false");
   EXPECT_EQ(error_of(R"({"seed": -1})"), "c.json: 'seed' must be a non-negative integer");
   EXPECT_NE(
       error_of(R"({"variant": "map-elites"})").find("'variant': unknown variant 'map-elites'"),
