@@ -2,10 +2,10 @@
 //
 // After every iteration  l <- l (1 - alpha (N_target - N)),  the factor clamped to [0.5, 2] so
 // that a small target or a large alpha cannot make l negative or explode in one step. Every
-// refill_period iterations the archive is emptied and every elite re-added with the current l,
-// which removes the surplus when l has grown. The initial l, and l after each encoder update
-// (which changes the scale of learned descriptors), is 0.5 (V / N_target)^(1/d) with V the
-// volume of the descriptors' bounding box.
+// refill_period iterations the archive is emptied and every elite re-added with l (1 - epsilon),
+// as the lab's code does (the QD loop's refill), which removes the surplus when l has grown. The
+// initial l, and l after each encoder update (which changes the scale of learned descriptors), is
+// 0.5 (V / N_target)^(1/d) with V the volume of the descriptors' bounding box.
 #pragma once
 
 #include <cstddef>

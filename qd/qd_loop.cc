@@ -123,8 +123,14 @@ RowMatrix QdLoop::describe_container(bool source_learned) {
 }
 
 std::size_t QdLoop::refill(RowMatrix descriptors) {
+  // the lab's refill (update_container in AURORA's modifiers) re-adds at l (1 - epsilon), so
+  // elites a little nearer than l, which the add rule let in as replacements, stay
+  const double l = archive_.threshold();
   const std::size_t before = archive_.size();
-  return before - archive_.refill(std::move(descriptors));
+  archive_.set_threshold(l * (1 - config_.archive.epsilon));
+  const std::size_t kept = archive_.refill(std::move(descriptors));
+  archive_.set_threshold(l);
+  return before - kept;
 }
 
 std::size_t QdLoop::redescribe_and_refill() {
@@ -166,8 +172,10 @@ IterationStats QdLoop::step() {
     stats.encoder_updated = true;
     RowMatrix descriptors = describe_container(true);
     // keep the density size control has found, in the new descriptors' scale
-    const double new_scale = initial_threshold(descriptors, config_.size_control.target);
-    archive_.set_threshold(archive_.threshold() * new_scale / old_scale);
+    if (config_.rescale_threshold_at_encoder_update) {
+      const double new_scale = initial_threshold(descriptors, config_.size_control.target);
+      archive_.set_threshold(archive_.threshold() * new_scale / old_scale);
+    }
     stats.lost_at_refill += refill(std::move(descriptors));
     stats.refilled = true;
     stats.encoder_seconds += since(te);

@@ -10,12 +10,13 @@
 // the container they enter (a normalised source's statistics, descriptor_normalisation.h; the
 // buffer re-described with them); before every refill, to the container itself, so a refill
 // re-describes every elite against the same statistics. After an encoder update every elite is
-// described anew, l is
+// described anew and the archive refilled; with raw latents (no normalisation), l is first
 // rescaled by the change of the bounding-box rule between the old and the new descriptors (the
-// latent scale changes, the density size control has found should not), and the archive is
-// refilled. With relevance, the threshold is likewise multiplied by the ratio of the metric's
-// median stretch over the iteration's offspring after and before each buffer update. Every random
-// draw comes from one generator seeded once, in an order that does not depend on threads.
+// latent scale changes, the density size control has found should not). With relevance, the
+// threshold is multiplied by the ratio of the metric's median stretch over the iteration's
+// offspring after and before each buffer update. Refills re-add at l (1 - epsilon), as the
+// lab's code. Every random draw comes from one generator seeded once, in an order that does not
+// depend on threads.
 #pragma once
 
 #include <chrono>
@@ -37,6 +38,9 @@ struct LoopConfig {
   int initial_batches = 2;  // random batches at iteration 0
   std::size_t genome_size = 308;
   int encoder_first_gap = 10;  // encoder updates at 0, 10, 30, 60, ...
+  // l rescaled by the bounding-box rule's change at encoder updates: raw latents change scale
+  // at every update; z-scored ones do not, and the runs do not need it (README, QD core)
+  bool rescale_threshold_at_encoder_update = true;
   ArchiveConfig archive;
   SizeControlConfig size_control;
   MutationConfig mutation;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "qd/conv_autoencoder.h"
 #include "qd/descriptor_normalisation.h"
@@ -66,6 +67,33 @@ TEST(QdLoopTest, HandCodedAndMeanStreamSourcesRunWithoutUpdates) {
     EXPECT_GT(loop.archive().size(), 20u);
     EXPECT_EQ(loop.archive().dimension(), 2);
   }
+}
+
+TEST(QdLoopTest, ARefillReAddsAtOneMinusEpsilonOfTheThresholdAsTheLabsCode) {
+  SyntheticScorer scorer;
+  EuclideanMetric euclid;
+  HandCodedDescriptors hand(2);
+  QdLoop loop(synthetic_config(), scorer, hand, euclid);
+  for (int i = 0; i < 5; ++i) loop.step();
+  const auto d = loop.archive().descriptors();
+  const std::size_t n = loop.archive().size();
+  ASSERT_GT(n, 10u);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < d.rows(); ++i) {
+    for (Eigen::Index j = i + 1; j < d.rows(); ++j) {
+      nearest = std::min(nearest, (d.row(i) - d.row(j)).norm());
+    }
+  }
+  // l just above the closest pair's distance: re-added at l, one of the pair would go; at
+  // l (1 - epsilon) every elite stays, and l is l again afterwards
+  const double eps = loop.config().archive.epsilon, l = nearest / (1 - eps / 2);
+  loop.archive().set_threshold(l);
+  EXPECT_EQ(loop.redescribe_and_refill(), 0u);
+  EXPECT_EQ(loop.archive().size(), n);
+  EXPECT_EQ(loop.archive().threshold(), l);
+  // past the rule: l (1 - epsilon) above the closest pair's distance loses one of the pair
+  loop.archive().set_threshold(nearest / (1 - 2 * eps));
+  EXPECT_GE(loop.redescribe_and_refill(), 1u);
 }
 
 TEST(QdLoopTest, OneSeedGivesTheSameArchiveWhateverTheThreadCount) {

@@ -30,6 +30,10 @@ TEST(RunConfigTest, DefaultsAreThePapers) {
   EXPECT_EQ(l.mutation.eta, 10);
   EXPECT_EQ(l.mutation.rate, 0.3);
   EXPECT_EQ(l.archive.k, 15);
+  // z-scored descriptors keep their scale at encoder updates; raw latents need the rescale
+  EXPECT_FALSE(l.rescale_threshold_at_encoder_update);
+  c.normalise_descriptors = false;
+  EXPECT_TRUE(c.loop_config().rescale_threshold_at_encoder_update);
 }
 
 TEST(RunConfigTest, ErrorsNameTheKey) {
