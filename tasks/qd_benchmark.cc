@@ -9,6 +9,7 @@
 #include "qd/archive.h"
 #include "qd/container_size_control.h"
 #include "qd/conv_autoencoder.h"
+#include "qd/descriptor_normalisation.h"
 #include "qd/descriptor_source.h"
 #include "tasks/hexapod_scorer.h"
 
@@ -62,7 +63,9 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
   AutoEncoderConfig ae;
   ae.threads = threads;
   Rng rng(seed);
-  LearnedDescriptors source(std::make_unique<ConvAutoEncoder>(ae, rng));
+  // the run's pipeline: latents z-scored over the container (descriptor_normalisation.h)
+  NormalisedDescriptors source(
+      std::make_unique<LearnedDescriptors>(std::make_unique<ConvAutoEncoder>(ae, rng)));
   const auto elites = pointers(individuals, 0, archive_size);
   TrainingReport first = source.learn(elites, rng);
   rep.first_training_s = first.seconds;
@@ -70,6 +73,7 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
   report_progress(0.7);
   t0 = Clock::now();
   TrainingReport update = source.learn(elites, rng);
+  source.fit_to_container(elites);
   RowMatrix descriptors = source.describe(elites);
   rep.update_training_s = since(t0);
   rep.update_training_epochs = update.epochs;
@@ -90,10 +94,13 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
   }
   const double insert_threshold = median(nearest);
   const auto offspring = pointers(individuals, archive_size, total);
-  std::vector<double> insert_times, refill_times;
+  std::vector<double> insert_times, refill_times, fit_times;
   for (int rep_i = 0; rep_i < 5; ++rep_i) {
     Archive a = full;
     a.set_threshold(insert_threshold);
+    auto tf = Clock::now();
+    source.fit_to_container(elites);  // the container's statistics, before every insertion
+    fit_times.push_back(since(tf));
     auto ti = Clock::now();
     RowMatrix d = source.describe(offspring);
     for (int i = 0; i < rep.offspring; ++i) {
@@ -105,8 +112,9 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
     b.refill(b.descriptors());
     refill_times.push_back(since(tr));
   }
-  rep.insert_batch_s = median(insert_times);
-  rep.refill_s = median(refill_times);
+  rep.normalisation_fit_s = median(fit_times);
+  rep.insert_batch_s = median(insert_times) + rep.normalisation_fit_s;
+  rep.refill_s = median(refill_times) + rep.normalisation_fit_s;
 
   // projection: per iteration, simulation + insertion + a refill every 10 iterations; the
   // encoder's updates at 0, 10, 30, ...

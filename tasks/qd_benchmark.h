@@ -13,9 +13,12 @@ struct QdBenchmarkReport {
   int archive_size = 0;  // N, elites in the measured archive
   int offspring = 128;   // batch inserted
   int threads = 0;
-  double evals_per_s = 0;       // simulation, measured while collecting the observations
-  double insert_batch_s = 0;    // median time to insert `offspring` individuals (describe + add)
-  double refill_s = 0;          // median time to empty and re-add all N elites
+  double evals_per_s = 0;  // simulation, measured while collecting the observations
+  // median time to refit the descriptor normalisation to the N elites (encoding them all)
+  double normalisation_fit_s = 0;
+  // median time to insert `offspring` individuals (refit + describe + add)
+  double insert_batch_s = 0;
+  double refill_s = 0;          // median time to refit, then empty and re-add all N elites
   double first_training_s = 0;  // auto-encoder training from scratch on N observations
   int first_training_epochs = 0;
   double update_training_s = 0;  // a later update, weights carried over, plus re-encoding N

@@ -161,6 +161,7 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
                                 {"offspring", r.offspring},
                                 {"threads", r.threads},
                                 {"evals_per_s", r.evals_per_s},
+                                {"normalisation_fit_s", r.normalisation_fit_s},
                                 {"insert_batch_s", r.insert_batch_s},
                                 {"refill_s", r.refill_s},
                                 {"first_training_s", r.first_training_s},
@@ -179,10 +180,11 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
   }
   std::printf("archive of %d elites, %d threads, simulation %.1f evaluations/s\n", r.archive_size,
               r.threads, r.evals_per_s);
-  std::printf("insert %d offspring (describe + add)   %8.4f s  (median of 5)\n", r.offspring,
+  std::printf("normalisation: refit to %d elites      %8.4f s  (median of 5)\n", r.archive_size,
+              r.normalisation_fit_s);
+  std::printf("insert %d offspring (refit + describe + add) %8.4f s\n", r.offspring,
               r.insert_batch_s);
-  std::printf("refill all %d elites                   %8.4f s  (median of 5)\n", r.archive_size,
-              r.refill_s);
+  std::printf("refill all %d elites (refit + re-add)  %8.4f s\n", r.archive_size, r.refill_s);
   std::printf("auto-encoder, first training           %8.2f s  (%d epochs)\n", r.first_training_s,
               r.first_training_epochs);
   std::printf("auto-encoder, later update + re-encode %8.2f s  (%d epochs)\n", r.update_training_s,
