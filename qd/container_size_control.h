@@ -4,8 +4,8 @@
 // that a small target or a large alpha cannot make l negative or explode in one step. Every
 // refill_period iterations the archive is emptied and every elite re-added with l (1 - epsilon),
 // as the lab's code does (the QD loop's refill), which removes the surplus when l has grown. The
-// initial l, and l after each encoder update (which changes the scale of learned descriptors), is
-// 0.5 (V / N_target)^(1/d) with V the volume of the descriptors' bounding box.
+// initial l is 0.5 (V / N_target)^(1/d) with V the volume of the descriptors' bounding box; the
+// QD loop also uses the rule's change to rescale l at encoder updates of raw latents.
 #pragma once
 
 #include <cstddef>

@@ -19,7 +19,8 @@ class Metric {
                               Eigen::VectorXd& out) const = 0;
 
   // how much the metric stretches Euclidean distances seen from point (1 for Euclidean); the
-  // loop rescales the threshold by its mean over the archive when the metric changes
+  // loop rescales the threshold by the change of its median over the iteration's offspring when
+  // the relevance buffer changes
   virtual double stretch(const Eigen::Ref<const Eigen::VectorXd>&) const { return 1.0; }
 };
 
