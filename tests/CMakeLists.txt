@@ -93,49 +93,44 @@ endforeach()
 
 # the command line: bad input gives a one-line error and a non-zero exit
 set(RUDA_BIN $<TARGET_FILE:ruda>)
+# a CLI test that checks the exit status as well as the output: 0 on success, 1 for an error met
+# while working, 2 for wrong usage (PASS_REGULAR_EXPRESSION alone ignores the status)
+function(ruda_cli_test name status regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_cli.sh ${status} ${regex}
+                                ${ARGN})
+endfunction()
+# what the refusal tests point at, in the build tree (no test writes into or aims at the sources)
+set(CLI_FIXTURES ${CMAKE_CURRENT_BINARY_DIR}/cli-fixtures)
+file(WRITE ${CLI_FIXTURES}/not-empty/some-file "a folder that is not a run folder and not empty\n")
+file(WRITE ${CLI_FIXTURES}/existing.json "{}\n")
 add_test(NAME cli.help COMMAND ${RUDA_BIN} --help)
 add_test(NAME cli.eval_help COMMAND ${RUDA_BIN} eval --help)
 add_test(NAME cli.bench_help COMMAND ${RUDA_BIN} bench --help)
-add_test(NAME cli.eval_missing_model
-         COMMAND ${RUDA_BIN} eval --random 1 --model ${CMAKE_SOURCE_DIR}/no/such/model.xml)
-set_tests_properties(cli.eval_missing_model PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: model file not found: .*no/such/model.xml")
-add_test(NAME cli.eval_missing_genome_file COMMAND ${RUDA_BIN} eval --genome /no/such/genome.json)
-set_tests_properties(cli.eval_missing_genome_file PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: cannot read genome file /no/such/genome.json")
-add_test(NAME cli.eval_needs_a_source COMMAND ${RUDA_BIN} eval)
-set_tests_properties(cli.eval_needs_a_source PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.eval_random_runs COMMAND ${RUDA_BIN} eval --random 3 --threads 2 --summary)
-set_tests_properties(cli.eval_random_runs PROPERTIES PASS_REGULAR_EXPRESSION "\"valid\": 3")
-add_test(NAME cli.bench_json
-         COMMAND ${RUDA_BIN} bench --threads 2 --seconds 0.2 --json)
-set_tests_properties(cli.bench_json PROPERTIES
-                     PASS_REGULAR_EXPRESSION "\"contacts_per_step\".*\"evals_per_s\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\"")
-add_test(NAME cli.eval_out_refuses_to_overwrite
-         COMMAND ${RUDA_BIN} eval --random 1 --out ${CMAKE_SOURCE_DIR}/models/hexapod.xml)
-set_tests_properties(cli.eval_out_refuses_to_overwrite PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: .*hexapod.xml already exists")
-add_test(NAME cli.eval_out_unwritable_folder
-         COMMAND ${RUDA_BIN} eval --random 1 --out /no/such/folder/out.json)
-set_tests_properties(cli.eval_out_unwritable_folder PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: cannot write /no/such/folder/out.json")
+ruda_cli_test(cli.eval_missing_model 1 "ruda: error: model file not found: .*no/such/model.xml"
+              ${RUDA_BIN} eval --random 1 --model ${CLI_FIXTURES}/no/such/model.xml)
+ruda_cli_test(cli.eval_missing_genome_file 1 "ruda: error: cannot read genome file /no/such/genome.json"
+              ${RUDA_BIN} eval --genome /no/such/genome.json)
+ruda_cli_test(cli.eval_needs_a_source 2 "ruda: error: eval: give --genome FILE or --random N"
+              ${RUDA_BIN} eval)
+ruda_cli_test(cli.eval_random_runs 0 "\"valid\": 3"
+              ${RUDA_BIN} eval --random 3 --threads 2 --summary)
+ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\""
+              ${RUDA_BIN} bench --threads 2 --seconds 0.2 --json)
+ruda_cli_test(cli.eval_out_refuses_to_overwrite 1 "ruda: error: .*existing.json already exists"
+              ${RUDA_BIN} eval --random 1 --out ${CLI_FIXTURES}/existing.json)
+ruda_cli_test(cli.eval_out_unwritable_folder 1 "ruda: error: cannot write /no/such/folder/out.json"
+              ${RUDA_BIN} eval --random 1 --out /no/such/folder/out.json)
 
 # ruda run: configuration errors, folders, and a real SIGKILL followed by --resume
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_config.json "{\"iterations\": 10, \"colour\": \"red\"}")
-add_test(NAME cli.run_config_unknown_key
-         COMMAND ${RUDA_BIN} run --config ${CMAKE_CURRENT_BINARY_DIR}/bad_config.json
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/never-written)
-set_tests_properties(cli.run_config_unknown_key PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: .*bad_config.json: unknown key 'colour'")
-add_test(NAME cli.run_refuses_a_non_empty_folder
-         COMMAND ${RUDA_BIN} run --iterations 1 --out ${CMAKE_SOURCE_DIR}/models)
-set_tests_properties(cli.run_refuses_a_non_empty_folder PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: .*models exists and is not empty")
-add_test(NAME cli.run_resume_needs_a_run_folder COMMAND ${RUDA_BIN} run --resume ${CMAKE_SOURCE_DIR}/models)
-set_tests_properties(cli.run_resume_needs_a_run_folder PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: .*is not a run folder")
-add_test(NAME cli.run_unknown_variant COMMAND ${RUDA_BIN} run --variant nope)
-set_tests_properties(cli.run_unknown_variant PROPERTIES WILL_FAIL TRUE)
+ruda_cli_test(cli.run_config_unknown_key 1 "ruda: error: .*bad_config.json: unknown key 'colour'"
+              ${RUDA_BIN} run --config ${CMAKE_CURRENT_BINARY_DIR}/bad_config.json --out ${CMAKE_CURRENT_BINARY_DIR}/never-written)
+ruda_cli_test(cli.run_refuses_a_non_empty_folder 1 "ruda: error: .*not-empty exists and is not empty"
+              ${RUDA_BIN} run --iterations 1 --out ${CLI_FIXTURES}/not-empty)
+ruda_cli_test(cli.run_resume_needs_a_run_folder 1 "ruda: error: .*is not a run folder"
+              ${RUDA_BIN} run --resume ${CLI_FIXTURES}/not-empty)
+ruda_cli_test(cli.run_unknown_variant 2 "ruda: error: --variant: nope not in"
+              ${RUDA_BIN} run --variant nope)
 # under mpirun, when MPI is built: 3 ranks equal a local run, faults end the job, sweeps
 if(MPIEXEC_EXECUTABLE)
   foreach(mode equal faults sweep)
@@ -170,72 +165,57 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_run.json
 add_test(NAME cli.render_prepare_run
          COMMAND sh -c "rm -rf '${RENDER_RUN}' && '${RUDA_BIN}' run --task halfroll --variant rmes --seed 2 --threads 2 --config '${CMAKE_CURRENT_BINARY_DIR}/render_run.json' --out '${RENDER_RUN}'")
 set_tests_properties(cli.render_prepare_run PROPERTIES FIXTURES_SETUP render_run)
-add_test(NAME cli.render_best
-         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --seconds 1 --fps 10 --width 320 --height 240)
-set_tests_properties(cli.render_best PROPERTIES FIXTURES_REQUIRED render_run
-                     PASS_REGULAR_EXPRESSION "video:  .*render-run/videos/elite-[0-9]+.mp4.*poster: .*render-run/videos/poster.png")
-add_test(NAME cli.render_index_out_of_range
-         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --select index:0,99999)
-set_tests_properties(cli.render_index_out_of_range PROPERTIES FIXTURES_REQUIRED render_run
-                     PASS_REGULAR_EXPRESSION "ruda: error: --select index 99999 is out of range: the archive holds [0-9]+ elites")
-add_test(NAME cli.render_unknown_selection COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --select worst)
-set_tests_properties(cli.render_unknown_selection PROPERTIES FIXTURES_REQUIRED render_run
-                     PASS_REGULAR_EXPRESSION "ruda: error: --select 'worst' is not one of best, top:K")
-add_test(NAME cli.render_one_video_for_several
-         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --select top:2 --out ${CMAKE_CURRENT_BINARY_DIR}/two.mp4)
-set_tests_properties(cli.render_one_video_for_several PROPERTIES FIXTURES_REQUIRED render_run
-                     PASS_REGULAR_EXPRESSION "ruda: error: --out .*two.mp4 names one video but 2 behaviours are selected: add --montage")
-add_test(NAME cli.render_unwritable_output
-         COMMAND ${RUDA_BIN} render --run ${RENDER_RUN} --out /dev/null/videos)
-set_tests_properties(cli.render_unwritable_output PROPERTIES FIXTURES_REQUIRED render_run
-                     PASS_REGULAR_EXPRESSION "ruda: error: cannot write to /dev/null/videos")
-add_test(NAME cli.render_without_ffmpeg
-         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent ${RUDA_BIN} render --run ${RENDER_RUN}
-                 --seconds 0.2 --out ${CMAKE_CURRENT_BINARY_DIR}/no-ffmpeg)
-set_tests_properties(cli.render_without_ffmpeg PROPERTIES FIXTURES_REQUIRED render_run
-                     PASS_REGULAR_EXPRESSION "ruda: error: ffmpeg not found on PATH")
-add_test(NAME cli.render_run_without_archive COMMAND ${RUDA_BIN} render --run ${CMAKE_SOURCE_DIR}/models)
-set_tests_properties(cli.render_run_without_archive PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: .*models is not a run folder")
-add_test(NAME cli.render_genome_needs_out COMMAND ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/g.json)
-set_tests_properties(cli.render_genome_needs_out PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: --genome needs --out")
-add_test(NAME cli.render_odd_size COMMAND ${RUDA_BIN} render --run ${CMAKE_SOURCE_DIR}/models --width 641)
-set_tests_properties(cli.render_odd_size PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: --width and --height must be even")
+ruda_cli_test(cli.render_best 0 "video:  .*render-run/videos/elite-[0-9]+.mp4.*poster: .*render-run/videos/poster.png"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --seconds 1 --fps 10 --width 320 --height 240)
+set_tests_properties(cli.render_best PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_index_out_of_range 1 "ruda: error: --select index 99999 is out of range: the archive holds [0-9]+ elites"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --select index:0,99999)
+set_tests_properties(cli.render_index_out_of_range PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_unknown_selection 1 "ruda: error: --select 'worst' is not one of best, top:K"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --select worst)
+set_tests_properties(cli.render_unknown_selection PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_one_video_for_several 1 "ruda: error: --out .*two.mp4 names one video but 2 behaviours are selected: add --montage"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --select top:2 --out ${CMAKE_CURRENT_BINARY_DIR}/two.mp4)
+set_tests_properties(cli.render_one_video_for_several PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_unwritable_output 1 "ruda: error: cannot write to /dev/null/videos"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --out /dev/null/videos)
+set_tests_properties(cli.render_unwritable_output PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_without_ffmpeg 1 "ruda: error: ffmpeg not found on PATH"
+              ${CMAKE_COMMAND} -E env PATH=/nonexistent ${RUDA_BIN} render --run ${RENDER_RUN} --seconds 0.2 --out ${CMAKE_CURRENT_BINARY_DIR}/no-ffmpeg)
+set_tests_properties(cli.render_without_ffmpeg PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_run_without_archive 1 "ruda: error: .*not-empty is not a run folder"
+              ${RUDA_BIN} render --run ${CLI_FIXTURES}/not-empty)
+ruda_cli_test(cli.render_genome_needs_out 1 "ruda: error: --genome needs --out"
+              ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/g.json)
+ruda_cli_test(cli.render_odd_size 1 "ruda: error: --width and --height must be even"
+              ${RUDA_BIN} render --run ${CLI_FIXTURES}/not-empty --width 641)
 # MuJoCo's GL loader picks EGL before OSMesa: the binary must not pull libEGL in
 add_test(NAME cli.render_binary_does_not_link_egl
          COMMAND sh -c "ldd '${RUDA_BIN}' | grep -q libOSMesa && ! ldd '${RUDA_BIN}' | grep -q libEGL")
 string(REPEAT "0.3, -0.2, " 154 GENOME_VALUES)
 string(REGEX REPLACE ", $" "" GENOME_VALUES "${GENOME_VALUES}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/walker.json "{\"genome\": [${GENOME_VALUES}]}")
-add_test(NAME cli.render_genome_file
-         COMMAND ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --seconds 0.5
-                 --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
-set_tests_properties(cli.render_genome_file PROPERTIES
-                     PASS_REGULAR_EXPRESSION "video:  .*walker.mp4.*poster: .*walker.png.*5 frames of 320x240")
+ruda_cli_test(cli.render_genome_file 0 "video:  .*walker.mp4.*poster: .*walker.png.*5 frames of 320x240"
+              ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --seconds 0.5 --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
 
 # ruda compare: a 5-controller comparison writes every file; bad input
-add_test(NAME cli.compare_two_sources COMMAND ${RUDA_BIN} compare --random 3 --genomes ${CMAKE_CURRENT_BINARY_DIR}/walker.json)
-set_tests_properties(cli.compare_two_sources PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: give one of --random N, --genomes FILE, --run DIR")
-add_test(NAME cli.compare_refuses_a_non_empty_folder COMMAND ${RUDA_BIN} compare --random 3 --out ${CMAKE_SOURCE_DIR}/models)
-set_tests_properties(cli.compare_refuses_a_non_empty_folder PROPERTIES
-                     PASS_REGULAR_EXPRESSION "ruda: error: .*models exists and is not empty")
+ruda_cli_test(cli.compare_two_sources 1 "ruda: error: give one of --random N, --genomes FILE, --run DIR"
+              ${RUDA_BIN} compare --random 3 --genomes ${CMAKE_CURRENT_BINARY_DIR}/walker.json)
+ruda_cli_test(cli.compare_refuses_a_non_empty_folder 1 "ruda: error: .*not-empty exists and is not empty"
+              ${RUDA_BIN} compare --random 3 --out ${CLI_FIXTURES}/not-empty)
 if(TARGET ruda_dart)
   add_test(NAME cli.compare_five_controllers
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/compare-5)
-  add_test(NAME cli.compare_unknown_detector COMMAND ${RUDA_BIN} compare --random 2 --collision havok
-           --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
-  set_tests_properties(cli.compare_unknown_detector PROPERTIES
-                       PASS_REGULAR_EXPRESSION "ruda: error: unknown collision detector 'havok'")
+  ruda_cli_test(cli.compare_unknown_detector 1 "ruda: error: unknown collision detector 'havok'"
+                ${RUDA_BIN} compare --random 2 --collision havok
+                --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
 endif()
 
 # ruda sweep and ruda analyze on a tiny grid of real runs
 add_test(NAME cli.sweep_and_analyze
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_analyze_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)
 set_tests_properties(cli.sweep_and_analyze PROPERTIES TIMEOUT 1800)
-add_test(NAME cli.analyze_needs_runs COMMAND ${RUDA_BIN} analyze)
-set_tests_properties(cli.analyze_needs_runs PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.sweep_unknown_variant COMMAND ${RUDA_BIN} sweep --variants ruda,nope --out ${CMAKE_CURRENT_BINARY_DIR}/never)
-set_tests_properties(cli.sweep_unknown_variant PROPERTIES PASS_REGULAR_EXPRESSION "ruda: error: unknown variant 'nope'")
+ruda_cli_test(cli.analyze_needs_runs 2 "ruda: error: runs is required"
+              ${RUDA_BIN} analyze)
+ruda_cli_test(cli.sweep_unknown_variant 1 "ruda: error: unknown variant 'nope'"
+              ${RUDA_BIN} sweep --variants ruda,nope --out ${CMAKE_CURRENT_BINARY_DIR}/never)

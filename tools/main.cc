@@ -61,7 +61,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // wrong usage: one line, and status 2 (errors met while working exit with 1)
+    std::fprintf(stderr, "ruda: error: %s (--help lists the options)\n", e.what());
+    return 2;
   }
 
   int code = 1;
