@@ -57,6 +57,7 @@ gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # tasks: the simulation bound to the QD code
 add_executable(tasks_tests
+  tasks/atomic_file_test.cc
   tasks/downstream_task_test.cc
   tasks/elite_selection_test.cc
   tasks/engine_comparison_test.cc
