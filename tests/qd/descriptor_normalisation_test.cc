@@ -83,19 +83,6 @@ LoopConfig loop_config() {
   return c;
 }
 
-// the three elites of lowest first descriptor coordinate
-class LowestFirstCoordinate : public TaskSolver {
- public:
-  std::vector<std::size_t> solve(const Archive& a, Rng&) const override {
-    std::vector<std::size_t> slots(a.size());
-    for (std::size_t i = 0; i < slots.size(); ++i) slots[i] = i;
-    std::sort(slots.begin(), slots.end(),
-              [&](auto x, auto y) { return a.descriptors()(x, 0) < a.descriptors()(y, 0); });
-    slots.resize(std::min<std::size_t>(3, slots.size()));
-    return slots;
-  }
-};
-
 TEST(DescriptorNormalisationTest, TheLoopDescribesOffspringAgainstTheContainerTheyEnter) {
   testing::SyntheticScorer scorer;
   EuclideanMetric euclid;
@@ -150,7 +137,7 @@ TEST(DescriptorNormalisationTest, TheBufferFollowsEveryChangeOfTheStatistics) {
       std::make_unique<LearnedDescriptors>(std::make_unique<PcaEncoder>(20, PcaConfig{2, true})));
   RelevanceBuffer buffer(5);
   RelevanceMetric metric(buffer, 3);
-  LowestFirstCoordinate solver;
+  testing::LowestFirstCoordinate solver;
   QdLoop loop(loop_config(), scorer, source, metric);
   loop.use_relevance(solver, buffer, 10);
   for (int i = 0; i <= 11; ++i) loop.step();

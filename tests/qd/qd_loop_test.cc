@@ -129,18 +129,7 @@ TEST(QdLoopTest, OneSeedGivesTheSameArchiveWhateverTheThreadCount) {
 namespace ruda {
 namespace {
 
-// uses the three elites of lowest first descriptor coordinate
-class LowestFirstCoordinate : public TaskSolver {
- public:
-  std::vector<std::size_t> solve(const Archive& a, Rng&) const override {
-    std::vector<std::size_t> slots(a.size());
-    for (std::size_t i = 0; i < slots.size(); ++i) slots[i] = i;
-    std::sort(slots.begin(), slots.end(),
-              [&](auto x, auto y) { return a.descriptors()(x, 0) < a.descriptors()(y, 0); });
-    slots.resize(std::min<std::size_t>(3, slots.size()));
-    return slots;
-  }
-};
+using testing::LowestFirstCoordinate;
 
 TEST(QdLoopTest, RelevanceFillsTheBufferAndRedescribesItAfterEncoderUpdates) {
   SyntheticScorer scorer;

@@ -1,10 +1,14 @@
-// A cheap QD task without physics: a genome of 6 genes draws two streams of 10 samples.
+// A cheap QD task without physics: a genome of 6 genes draws two streams of 10 samples; and a
+// task solver for it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "qd/archive.h"
 #include "qd/scorer.h"
+#include "qd/task_solver.h"
 
 namespace ruda::testing {
 
@@ -40,6 +44,19 @@ class SyntheticScorer : public Scorer {
  private:
   std::vector<Genome> pending_;
   std::size_t next_ = 0;
+};
+
+// the solver: the three elites of lowest first descriptor coordinate
+class LowestFirstCoordinate : public TaskSolver {
+ public:
+  std::vector<std::size_t> solve(const Archive& a, Rng&) const override {
+    std::vector<std::size_t> slots(a.size());
+    for (std::size_t i = 0; i < slots.size(); ++i) slots[i] = i;
+    std::sort(slots.begin(), slots.end(),
+              [&](auto x, auto y) { return a.descriptors()(x, 0) < a.descriptors()(y, 0); });
+    slots.resize(std::min<std::size_t>(3, slots.size()));
+    return slots;
+  }
 };
 
 }  // namespace ruda::testing

@@ -2,30 +2,19 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "tests/tasks/test_files.h"
 
 namespace ruda {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_folder(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("ruda-atomic-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+using testing::fresh_folder;
+using testing::read_all;
 
 int entries(const fs::path& dir) {
   int n = 0;

@@ -4,29 +4,17 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "tasks/checkpoint.h"
+#include "tests/tasks/test_files.h"
 
 namespace ruda {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// a fresh, empty folder under the test's temporary directory
-std::string fresh_folder(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("ruda-test-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
-}
+using testing::fresh_folder;
+using testing::read_all;
 
 RunConfig small_config(const std::string& task, const std::string& variant) {
   RunConfig c;

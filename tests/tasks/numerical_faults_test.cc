@@ -2,13 +2,11 @@
 // model's capacity) are marked invalid with their reason, counted, never put in the archive,
 // and the run goes on.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/batch_evaluator.h"
 #include "engine/controller.h"
@@ -17,18 +15,14 @@
 #include "tasks/experiment.h"
 #include "tasks/hexapod_scorer.h"
 #include "tasks/qd_tasks.h"
+#include "tests/tasks/test_files.h"
 
 namespace ruda {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_all;
 
 // hands the loop's genomes on with every third spoiled: NaN, a huge gene, one gene short
 class SpoilingScorer : public Scorer {
@@ -106,8 +100,7 @@ TEST(NumericalFaultsTest, ContactsBeyondCapacityAreCountedInTheSummaryAndTheRunF
   const std::size_t at = xml.find("nconmax=\"64\"");
   ASSERT_NE(at, std::string::npos);
   xml.replace(at, 12, "nconmax=\"3\"");
-  const fs::path dir = fs::temp_directory_path() / ("ruda-capacity-" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = testing::fresh_folder("capacity");
   fs::create_directories(dir / "run");
   const std::string model = (dir / "small.xml").string();
   std::ofstream(model) << xml;
