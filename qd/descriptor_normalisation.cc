@@ -13,12 +13,16 @@ TrainingReport NormalisedDescriptors::learn(const std::vector<const Individual*>
   return raw_->learn(individuals, rng);
 }
 
-bool NormalisedDescriptors::fit_to_container(const std::vector<const Individual*>& container) {
+bool NormalisedDescriptors::fit_to_container(const std::vector<const Individual*>& container,
+                                             RowMatrix* described) {
   if (container.empty() || !raw_->ready()) {
     statistics_ = {};
-  } else {
-    statistics_.fit(raw_->describe(container), 0.0);
+    if (described) *described = describe(container);
+    return true;
   }
+  RowMatrix raw = raw_->describe(container);
+  statistics_.fit(raw, 0.0);
+  if (described) *described = statistics_.apply(raw);
   return true;
 }
 

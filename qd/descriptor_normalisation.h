@@ -29,7 +29,8 @@ class NormalisedDescriptors : public DescriptorSource {
   TrainingReport learn(const std::vector<const Individual*>& individuals, Rng& rng) override;
   bool ready() const override { return raw_->ready(); }
   // the statistics of the container's raw descriptors (none for an empty container)
-  bool fit_to_container(const std::vector<const Individual*>& container) override;
+  bool fit_to_container(const std::vector<const Individual*>& container,
+                        RowMatrix* described = nullptr) override;
 
   const FeatureScaling& statistics() const { return statistics_; }
   const DescriptorSource& raw() const { return *raw_; }

@@ -26,8 +26,13 @@ class DescriptorSource {
   virtual bool ready() const { return true; }
   // fits what a descriptor depends on besides its individual to the container's members;
   // returns true when that changed the descriptors describe gives (a source that depends on
-  // nothing else returns false)
-  virtual bool fit_to_container(const std::vector<const Individual*>&) { return false; }
+  // nothing else returns false). With `described`, also the container's descriptors after the
+  // fit, from the same pass over it
+  virtual bool fit_to_container(const std::vector<const Individual*>& container,
+                                RowMatrix* described = nullptr) {
+    if (described) *described = describe(container);
+    return false;
+  }
 };
 
 // pointers to each of individuals, in order (what describe and learn take)

@@ -115,11 +115,11 @@ double QdLoop::typical_stretch(const RowMatrix& points) const {
 }
 
 RowMatrix QdLoop::describe_container(bool source_learned) {
-  const std::vector<const Individual*> elites = elite_pointers();
-  if ((source_.fit_to_container(elites) || source_learned) && buffer_) {
+  RowMatrix described;
+  if ((source_.fit_to_container(elite_pointers(), &described) || source_learned) && buffer_) {
     buffer_->redescribe(source_);
   }
-  return source_.describe(elites);
+  return described;
 }
 
 std::size_t QdLoop::refill(RowMatrix descriptors) {

@@ -73,8 +73,8 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
   report_progress(0.7);
   t0 = Clock::now();
   TrainingReport update = source.learn(elites, rng);
-  source.fit_to_container(elites);
-  RowMatrix descriptors = source.describe(elites);
+  RowMatrix descriptors;
+  source.fit_to_container(elites, &descriptors);
   rep.update_training_s = since(t0);
   rep.update_training_epochs = update.epochs;
   report_progress(0.9);
