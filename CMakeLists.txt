@@ -17,14 +17,61 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-# the auto-encoder's matrix products are 2.3x faster with the machine's vector units (AVX2/FMA,
-# measured); the build runs where it is used, and results stay deterministic on a given machine.
-# every target gets the same flags: Eigen's alignment must agree across translation units.
-# AVX-512 is left out: no faster here, and gcc 12 warns falsely inside its intrinsics
-option(RUDA_NATIVE "build for this machine's CPU (-march=native)" ON)
-if(RUDA_NATIVE)
-  add_compile_options(-march=native -mno-avx512f)
+# the build's instruction set: portable by default, so one binary runs on every node of a cluster
+# and rounds the same everywhere. x86-64-v3 (AVX2, FMA; Haswell, 2013, and later) keeps the
+# auto-encoder's vector products; RUDA_ARCH=native builds for this machine's CPU only. gcc
+# contracts a*b+c into one fused multiply-add wherever it likes (its default for C++), so the
+# rounding would depend on the compiler's choices and the ISA: RUDA_FP_CONTRACT=off (default)
+# rounds every product (Eigen's explicit FMA kernels stay); fast is the compiler's default, which
+# ruda used before it had this option (README "Builds" measures both). every target gets the same flags:
+# Eigen's alignment must agree across translation units. AVX-512 is left out: no faster here,
+# and gcc 12 warns falsely inside its intrinsics
+set(RUDA_ARCH "x86-64-v3" CACHE STRING "-march for every target: x86-64-v3 (default), native, x86-64, ...")
+set(RUDA_FP_CONTRACT "off" CACHE STRING "-ffp-contract: off (default) or fast")
+set_property(CACHE RUDA_FP_CONTRACT PROPERTY STRINGS off fast)
+if(NOT RUDA_FP_CONTRACT MATCHES "^(off|fast)$")
+  message(FATAL_ERROR "RUDA_FP_CONTRACT must be off or fast, not '${RUDA_FP_CONTRACT}'")
 endif()
+set(RUDA_ARCH_FLAGS -march=${RUDA_ARCH} -mno-avx512f -ffp-contract=${RUDA_FP_CONTRACT})
+add_compile_options(${RUDA_ARCH_FLAGS})
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+string(JOIN " " RUDA_BUILD_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${RUDA_ARCH_FLAGS})
+string(STRIP "${RUDA_BUILD_FLAGS}" RUDA_BUILD_FLAGS)
+
+# the optional parts: AUTO builds what it finds, ON fails when it is missing, OFF leaves it out.
+# a part left out is replaced by a stub whose commands refuse with one line naming the option
+# and the package (engine/mpi/mpi_stub.cc, engine/render/render_stub.cc, engine/dart/dart_stub.cc)
+foreach(part MPI RENDER DART)
+  set(RUDA_${part} AUTO CACHE STRING "build the ${part} part: AUTO, ON or OFF")
+  set_property(CACHE RUDA_${part} PROPERTY STRINGS AUTO ON OFF)
+endforeach()
+# ruda_optional_part(MPI <found> "<packages>"): sets RUDA_MPI_BUILT, or stops when ON and missing
+function(ruda_optional_part part found packages)
+  string(TOUPPER "${RUDA_${part}}" mode)
+  if(mode MATCHES "^(1|TRUE|YES)$")
+    set(mode ON)
+  elseif(mode MATCHES "^(0|FALSE|NO)$")
+    set(mode OFF)
+  endif()
+  if(NOT mode MATCHES "^(AUTO|ON|OFF)$")
+    message(FATAL_ERROR "RUDA_${part} must be AUTO, ON or OFF, not '${RUDA_${part}}'")
+  endif()
+  if(mode STREQUAL "OFF")
+    set(built OFF)
+  elseif(found)
+    set(built ON)
+  elseif(mode STREQUAL "ON")
+    message(FATAL_ERROR "RUDA_${part}=ON but it was not found: install ${packages}")
+  else()
+    set(built OFF)
+  endif()
+  if(built)
+    message(STATUS "RUDA_${part}: built")
+  else()
+    message(STATUS "RUDA_${part}: left out (${mode}; needs ${packages}): a stub refuses its commands")
+  endif()
+  set(RUDA_${part}_BUILT ${built} CACHE INTERNAL "whether RUDA_${part} was built")
+endfunction()
 
 # sanitizer builds (tools/test.sh): RUDA_SANITIZE=address,undefined or thread
 set(RUDA_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...)")
@@ -54,6 +101,7 @@ add_compile_definitions(RUDA_VERSION="${PROJECT_VERSION}")
 # the source tree, so the binary finds models/ from anywhere; defined only where it is used, so
 # that other objects do not depend on the checkout's path (ccache shares them between clones)
 set(RUDA_SOURCE_DIR_DEFINITION RUDA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+include(GNUInstallDirs)
 
 add_subdirectory(engine)
 add_subdirectory(qd)

@@ -148,6 +148,85 @@ EvaluationResult run_episode(const mjModel* m, const EpisodePlan& plan, mjData* 
   return run_episode(sim, plan, genome, index, start_from, qpos_trace);
 }
 
+namespace {
+
+// where the episode began: the torso's pose and orientation
+struct EpisodeStartState {
+  Pose pose;
+  double quat[4];
+};
+
+// what the episode counts at every physics step, for the summaries
+struct StepTally {
+  std::array<long, kLegs> foot_steps{};
+  std::array<long, 6> orientation_steps{};  // roll, pitch, yaw above / below the threshold
+  long contact_sum = 0;
+};
+
+// the servos' extremes so far
+inline void track_servo_extremes(const EpisodeSimulator& sim, const ServoParameters& servo,
+                                 EvaluationResult& r) {
+  for (int k = 0; k < kServos; ++k) {
+    r.max_joint_speed = std::max(r.max_joint_speed, std::abs(sim.qvel()[servo.qvel[k]]));
+    r.max_joint_torque =
+        std::max(r.max_joint_torque, std::abs(sim.actuator_force(servo.actuator[k])));
+  }
+}
+
+// feet on the floor, and the orientation relative to the start
+inline void tally_step(const EpisodeSimulator& sim, const double* root_quat,
+                       const EpisodeStartState& start, StepTally& tally) {
+  std::array<bool, kLegs> touching;
+  tally.contact_sum += sim.contacts(touching);
+  for (int l = 0; l < kLegs; ++l) tally.foot_steps[l] += touching[l];
+
+  auto rel = quat_relative(start.quat, root_quat);
+  auto rpy = quat_to_roll_pitch_yaw(rel.data());
+  for (int a = 0; a < 3; ++a) {
+    tally.orientation_steps[2 * a] += rpy[a] > kOrientationThreshold;
+    tally.orientation_steps[2 * a + 1] += rpy[a] < -kOrientationThreshold;
+  }
+}
+
+// the streams' sample t (at 10 Hz), after the plausibility check on the torso; false (and r's
+// status set) when the torso left the plausible region
+inline bool record_sample(const EpisodeSimulator& sim, const HexapodLayout& h, const double* qpos,
+                          const Pose& start, int t, EvaluationResult& r) {
+  Pose p = torso_pose(h, qpos);
+  if (!std::isfinite(p.x + p.y + p.z) || p.z > kMaxTorsoHeight ||
+      std::hypot(p.x - start.x, p.y - start.y) > kMaxHorizontalTravel) {
+    r.status = Status::kFlyingOff;
+    r.reason = "torso left the plausible region at t = " + std::to_string(sim.time()) + " s";
+    return false;
+  }
+  for (int l = 0; l < kLegs; ++l) {
+    r.streams[(2 * l) * kSamples + t] = qpos[h.hip_qpos[l]];
+    r.streams[(2 * l + 1) * kSamples + t] = qpos[h.knee_qpos[l]];
+  }
+  const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
+  for (int k = 0; k < 6; ++k) r.streams[(12 + k) * kSamples + t] = values[k];
+  return true;
+}
+
+// the per-step tallies as fractions of the steps run, and the final pose in the world and in
+// the start's frame
+inline void summarize(const HexapodLayout& h, const double* qpos, const EpisodeStartState& start,
+                      const StepTally& tally, EvaluationResult& r) {
+  const double n = std::max<double>(1, r.steps);
+  for (int l = 0; l < kLegs; ++l) r.duty_factor[l] = tally.foot_steps[l] / n;
+  for (int k = 0; k < 6; ++k) r.body_orientation[k] = tally.orientation_steps[k] / n;
+  r.mean_contacts = tally.contact_sum / n;
+  r.final_pose = torso_pose(h, qpos);
+  const double dx = r.final_pose.x - start.pose.x, dy = r.final_pose.y - start.pose.y;
+  const double c = std::cos(start.pose.yaw), s = std::sin(start.pose.yaw);
+  auto rel = quat_relative(start.quat, qpos + h.root_qpos + 3);
+  auto rpy = quat_to_roll_pitch_yaw(rel.data());
+  r.final_pose_initial = {c * dx + s * dy, -s * dx + c * dy, r.final_pose.z - start.pose.z,
+                          rpy[0],          rpy[1],           rpy[2]};
+}
+
+}  // namespace
+
 EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
                              std::span<const double> genome, std::int64_t index,
                              EpisodeStart start_from, std::vector<double>* qpos_trace) {
@@ -163,19 +242,17 @@ EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
     if (start_from == EpisodeStart::kReset) sim.reset();
     sim.prepare();
     const double* qpos = sim.qpos();
-    const Pose start = torso_pose(h, qpos);
-    double start_quat[4];
-    mju_copy4(start_quat, qpos + h.root_qpos + 3);
+    EpisodeStartState start;
+    start.pose = torso_pose(h, qpos);
+    mju_copy4(start.quat, qpos + h.root_qpos + 3);
     auto trace = [&] {
       if (qpos_trace) qpos_trace->insert(qpos_trace->end(), qpos, qpos + sim.nq());
     };
     trace();
 
-    std::array<long, kLegs> foot_steps{};
-    std::array<long, 6> orientation_steps{};
+    StepTally tally;
     std::array<double, kServos> targets{};
     const ServoParameters& servo = plan.servo;
-    long contact_sum = 0;
     int step = 0;
     for (; step < plan.total_steps; ++step) {
       // targets at 50 Hz, the servo's velocity commands at every physics step
@@ -188,59 +265,16 @@ EvaluationResult run_episode(EpisodeSimulator& sim, const EpisodePlan& plan,
         r.status = s;
         break;
       }
-
-      // the servos' extremes
-      for (int k = 0; k < kServos; ++k) {
-        r.max_joint_speed = std::max(r.max_joint_speed, std::abs(sim.qvel()[servo.qvel[k]]));
-        r.max_joint_torque =
-            std::max(r.max_joint_torque, std::abs(sim.actuator_force(servo.actuator[k])));
-      }
-
-      // feet on the floor
-      std::array<bool, kLegs> touching;
-      contact_sum += sim.contacts(touching);
-      for (int l = 0; l < kLegs; ++l) foot_steps[l] += touching[l];
-
-      // orientation relative to the start
-      auto rel = quat_relative(start_quat, qpos + h.root_qpos + 3);
-      auto rpy = quat_to_roll_pitch_yaw(rel.data());
-      for (int a = 0; a < 3; ++a) {
-        orientation_steps[2 * a] += rpy[a] > kOrientationThreshold;
-        orientation_steps[2 * a + 1] += rpy[a] < -kOrientationThreshold;
-      }
-
-      // streams at 10 Hz, with the plausibility check on the torso
-      if ((step + 1) % plan.record_every == 0) {
-        int t = (step + 1) / plan.record_every - 1;
-        Pose p = torso_pose(h, qpos);
-        if (!std::isfinite(p.x + p.y + p.z) || p.z > kMaxTorsoHeight ||
-            std::hypot(p.x - start.x, p.y - start.y) > kMaxHorizontalTravel) {
-          r.status = Status::kFlyingOff;
-          r.reason = "torso left the plausible region at t = " + std::to_string(sim.time()) + " s";
-          break;
-        }
-        for (int l = 0; l < kLegs; ++l) {
-          r.streams[(2 * l) * kSamples + t] = qpos[h.hip_qpos[l]];
-          r.streams[(2 * l + 1) * kSamples + t] = qpos[h.knee_qpos[l]];
-        }
-        const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
-        for (int k = 0; k < 6; ++k) r.streams[(12 + k) * kSamples + t] = values[k];
+      track_servo_extremes(sim, servo, r);
+      tally_step(sim, qpos + h.root_qpos + 3, start, tally);
+      // the streams at 10 Hz
+      if ((step + 1) % plan.record_every == 0 &&
+          !record_sample(sim, h, qpos, start.pose, (step + 1) / plan.record_every - 1, r)) {
+        break;
       }
     }
     r.steps = step + (r.status == Status::kValid ? 0 : 1);
-
-    // summaries
-    const double n = std::max<double>(1, r.steps);
-    for (int l = 0; l < kLegs; ++l) r.duty_factor[l] = foot_steps[l] / n;
-    for (int k = 0; k < 6; ++k) r.body_orientation[k] = orientation_steps[k] / n;
-    r.mean_contacts = contact_sum / n;
-    r.final_pose = torso_pose(h, qpos);
-    const double dx = r.final_pose.x - start.x, dy = r.final_pose.y - start.y;
-    const double c = std::cos(start.yaw), s = std::sin(start.yaw);
-    auto rel = quat_relative(start_quat, qpos + h.root_qpos + 3);
-    auto rpy = quat_to_roll_pitch_yaw(rel.data());
-    r.final_pose_initial = {c * dx + s * dy, -s * dx + c * dy, r.final_pose.z - start.z,
-                            rpy[0],          rpy[1],           rpy[2]};
+    summarize(h, qpos, start, tally, r);
   } catch (const std::exception& e) {
     r.status = Status::kSimulatorError;
     r.reason = e.what();

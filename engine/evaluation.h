@@ -6,10 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace ruda {
+#include "engine/util/genome.h"
 
-// the controller's parameters, flat; see controller.h for the layout (308 values)
-using Genome = std::vector<double>;
+namespace ruda {
 
 inline constexpr int kLegs = 6;
 inline constexpr int kControlledJoints = 12;  // hip alpha and knee beta of each leg

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/controller.h"
+#include "engine/util/file_read.h"
 
 namespace ruda {
 namespace {
@@ -66,11 +67,7 @@ std::vector<Genome> parse_genomes(const std::string& text, const std::string& so
 }
 
 std::vector<Genome> read_genome_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read genome file " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_genomes(text.str(), path);
+  return parse_genomes(read_file(path, "genome file"), path);
 }
 
 }  // namespace ruda

@@ -91,6 +91,9 @@ std::string default_model_path() {
   std::error_code ec;
   fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
+    // an installed tree (bin/ruda, share/ruda/models/), then a build folder in the sources
+    candidates.push_back(exe.parent_path().parent_path() / "share" / "ruda" / "models" /
+                         "hexapod.xml");
     candidates.push_back(exe.parent_path().parent_path() / "models" / "hexapod.xml");
   }
   candidates.push_back(fs::current_path(ec) / "models" / "hexapod.xml");

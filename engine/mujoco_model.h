@@ -38,8 +38,9 @@ ModelPtr load_model_from_string(const std::string& xml);
 // allocates an mjData for m; throws MujocoError on failure
 DataPtr make_data(const mjModel* m);
 
-// the default model path: models/hexapod.xml next to the executable's tree, in the working
-// directory, or in the source tree, whichever exists first
+// the default model path, the first that exists of: share/ruda/models/hexapod.xml of an
+// installed tree (bin/ruda), models/hexapod.xml beside the executable's folder (build/ruda in
+// the sources), in the working directory, or in the source tree the binary was built from
 std::string default_model_path();
 
 // MuJoCo's version as "2.2.2"

@@ -1,9 +1,11 @@
+# qd/: archive, metrics, variation, selection, encoders and the QD loop; qd/nn/ the auto-encoder,
+# an encoder (encoder.h) built on a small network of its own. qd/ never sees MuJoCo: Eigen and
+# OpenMP, and from engine/ only the foundation every room shares (engine/util: the genome type)
 add_library(ruda_qd STATIC
   archive.cc
   container_size_control.cc
   descriptor_normalisation.cc
   descriptor_source.cc
-  conv_autoencoder.cc
   encoder.cc
   metric.cc
   pca_encoder.cc
@@ -12,6 +14,7 @@ add_library(ruda_qd STATIC
   variation.cc
 )
 target_include_directories(ruda_qd PUBLIC ${CMAKE_SOURCE_DIR})
-# qd/ never sees MuJoCo: Eigen and OpenMP only
-target_link_libraries(ruda_qd PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(ruda_qd PUBLIC ruda_util Eigen3::Eigen OpenMP::OpenMP_CXX)
 
+add_library(ruda_nn STATIC nn/conv_autoencoder.cc)
+target_link_libraries(ruda_nn PUBLIC ruda_qd)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace ruda {
 namespace {
@@ -12,6 +14,34 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// a learned source's first training, on the initial population
+void learn_from_initial_population(DescriptorSource& source, const std::vector<Individual>& fresh,
+                                   Rng& rng, IterationStats& stats) {
+  auto te = Clock::now();
+  stats.training = source.learn(pointers_to(fresh), rng);
+  stats.encoder_updated = true;
+  stats.encoder_seconds += since(te);
+}
+
+// the archive at the end of an iteration: its size, threshold and the fitness of the elites
+// that have one
+void record_archive_statistics(const Archive& archive, IterationStats& stats) {
+  stats.archive_size = archive.size();
+  stats.threshold = archive.threshold();
+  double f_sum = 0, f_max = -std::numeric_limits<double>::infinity();
+  int f_count = 0;
+  for (const auto& e : archive.elites()) {
+    if (std::isnan(e.fitness)) continue;
+    f_sum += e.fitness;
+    f_max = std::max(f_max, e.fitness);
+    ++f_count;
+  }
+  if (f_count) {
+    stats.fitness_mean = f_sum / f_count;
+    stats.fitness_max = f_max;
+  }
+}
+
 }  // namespace
 
 QdLoop::QdLoop(LoopConfig config, Scorer& scorer, DescriptorSource& source, const Metric& metric)
@@ -19,7 +49,9 @@ QdLoop::QdLoop(LoopConfig config, Scorer& scorer, DescriptorSource& source, cons
       scorer_(scorer),
       source_(source),
       rng_(config.seed),
-      archive_(config.archive, &metric, 0.0) {}
+      archive_(config.archive, &metric, 0.0) {
+  if (config_.genome_size == 0) throw std::invalid_argument("LoopConfig: genome_size must be set");
+}
 
 std::vector<const Individual*> QdLoop::elite_pointers() const {
   return pointers_to(archive_.elites());
@@ -30,7 +62,7 @@ std::vector<Genome> QdLoop::offspring() {
   if (iteration_ == 0 || archive_.empty()) {
     const int n = (iteration_ == 0 ? config_.initial_batches : 1) * config_.batch_size;
     for (int i = 0; i < n; ++i) {
-      out.push_back(random_genome(config_.genome_size, config_.mutation, rng_));
+      out.push_back(uniform_genome(config_.genome_size, config_.mutation, rng_));
     }
     return out;
   }
@@ -153,10 +185,7 @@ IterationStats QdLoop::step() {
   const bool update_due =
       source_.learns() && encoder_update_due(iteration_, config_.encoder_first_gap);
   if (update_due && !source_.ready() && fresh.size() >= 2) {
-    auto te = Clock::now();
-    stats.training = source_.learn(pointers_to(fresh), rng_);
-    stats.encoder_updated = true;
-    stats.encoder_seconds += since(te);
+    learn_from_initial_population(source_, fresh, rng_, stats);
   }
 
   // insertion
@@ -212,21 +241,7 @@ IterationStats QdLoop::step() {
     stats.archive_seconds += since(ta);
   }
 
-  // statistics
-  stats.archive_size = archive_.size();
-  stats.threshold = archive_.threshold();
-  double f_sum = 0, f_max = -std::numeric_limits<double>::infinity();
-  int f_count = 0;
-  for (const auto& e : archive_.elites()) {
-    if (std::isnan(e.fitness)) continue;
-    f_sum += e.fitness;
-    f_max = std::max(f_max, e.fitness);
-    ++f_count;
-  }
-  if (f_count) {
-    stats.fitness_mean = f_sum / f_count;
-    stats.fitness_max = f_max;
-  }
+  record_archive_statistics(archive_, stats);
   stats.seconds = since(t0);
   ++iteration_;
   return stats;

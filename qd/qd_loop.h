@@ -34,10 +34,10 @@
 namespace ruda {
 
 struct LoopConfig {
-  int batch_size = 128;     // offspring per iteration
-  int initial_batches = 2;  // random batches at iteration 0
-  std::size_t genome_size = 308;
-  int encoder_first_gap = 10;  // encoder updates at 0, 10, 30, 60, ...
+  int batch_size = 128;         // offspring per iteration
+  int initial_batches = 2;      // random batches at iteration 0
+  std::size_t genome_size = 0;  // genes of a genome: the task's (the hexapod's kGenomeSize)
+  int encoder_first_gap = 10;   // encoder updates at 0, 10, 30, 60, ...
   // l rescaled by the bounding-box rule's change at encoder updates: raw latents change scale
   // at every update; z-scored ones do not, and the runs do not need it (README, QD core)
   bool rescale_threshold_at_encoder_update = true;

@@ -16,9 +16,9 @@
 #include <limits>
 #include <vector>
 
-namespace ruda {
+#include "engine/util/genome.h"
 
-using Genome = std::vector<double>;
+namespace ruda {
 
 // row-major matrices: one row per individual, contiguous, as the k-NN loops read them
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

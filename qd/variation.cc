@@ -24,7 +24,7 @@ std::vector<std::size_t> select_uniform(std::size_t size, std::size_t count, Rng
   return out;
 }
 
-Genome random_genome(std::size_t length, const MutationConfig& c, Rng& rng) {
+Genome uniform_genome(std::size_t length, const MutationConfig& c, Rng& rng) {
   Genome g(length);
   for (double& v : g) v = rng.uniform(c.lower, c.upper);
   return g;

@@ -23,7 +23,9 @@ void polynomial_mutation(Genome& genome, const MutationConfig& config, Rng& rng)
 // `count` slots drawn uniformly with replacement from [0, size); size > 0
 std::vector<std::size_t> select_uniform(std::size_t size, std::size_t count, Rng& rng);
 
-// a genome with every gene uniform in the bounds
-Genome random_genome(std::size_t length, const MutationConfig& config, Rng& rng);
+// a genome of `length` genes, each uniform in the bounds, drawn from the loop's generator (the
+// initial population; engine/random_genomes.h's random_genome is a seeded batch's genome,
+// independent of any run)
+Genome uniform_genome(std::size_t length, const MutationConfig& config, Rng& rng);
 
 }  // namespace ruda

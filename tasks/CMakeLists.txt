@@ -1,30 +1,46 @@
-# tasks/ binds the simulation (engine/) to the QD code (qd/)
-add_library(ruda_tasks STATIC
-  analysis.cc
-  atomic_file.cc
-  checkpoint.cc
-  experiment.cc
-  gnuplot.cc
-  hand_coded_grids.cc
-  npy.cc
-  run_config.cc
-  run_folder.cc
-  run_records.cc
-  statistics.cc
-  downstream_task.cc
-  elite_selection.cc
-  compare_report.cc
-  engine_compare.cc
-  engine_comparison.cc
-  reference_cases.cc
-  hexapod_scorer.cc
-  navigation_resimulation.cc
-  qd_tasks.cc
-  qd_benchmark.cc
+# tasks/ binds the simulation (engine/) to the QD code (qd/), a target per room:
+# hexapod/ (the robot's QD and downstream tasks, grids, scorer), run/ (a run's configuration,
+# lifecycle and folder), analysis/ (statistics and figures across runs), compare/ (MuJoCo
+# against DART), render/ (elites to video)
+add_library(ruda_hexapod STATIC
+  hexapod/downstream_task.cc
+  hexapod/hand_coded_grids.cc
+  hexapod/hexapod_scorer.cc
+  hexapod/navigation_resimulation.cc
+  hexapod/qd_tasks.cc
 )
-target_include_directories(ruda_tasks PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ruda_tasks PUBLIC ruda_engine ruda_qd)
+target_link_libraries(ruda_hexapod PUBLIC ruda_engine ruda_qd)
+
+add_library(ruda_run STATIC
+  run/checkpoint.cc
+  run/elite_selection.cc
+  run/experiment.cc
+  run/npy.cc
+  run/qd_benchmark.cc
+  run/run_config.cc
+  run/run_folder.cc
+  run/run_records.cc
+  run/sweep.cc
+)
+target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_nn ruda_mpi ruda_bench)
+
+add_library(ruda_analysis STATIC
+  analysis/analysis.cc
+  analysis/analysis_figures.cc
+  analysis/analysis_tables.cc
+  analysis/gnuplot.cc
+  analysis/statistics.cc
+)
+target_link_libraries(ruda_analysis PUBLIC ruda_run)
+
+add_library(ruda_compare STATIC
+  compare/compare_report.cc
+  compare/engine_compare.cc
+  compare/engine_comparison.cc
+  compare/reference_cases.cc
+)
+target_link_libraries(ruda_compare PUBLIC ruda_hexapod ruda_analysis ruda_dart_client ruda_bench)
 
 # elites to video: the rendering library is linked only by what renders
-add_library(ruda_tasks_render STATIC elite_render.cc render_benchmark.cc)
-target_link_libraries(ruda_tasks_render PUBLIC ruda_tasks ruda_render)
+add_library(ruda_tasks_render STATIC render/elite_render.cc render/render_benchmark.cc)
+target_link_libraries(ruda_tasks_render PUBLIC ruda_run ruda_render ruda_bench)

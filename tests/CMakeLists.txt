@@ -1,78 +1,96 @@
 include(GoogleTest)
 
+# the suites mirror the tree: tests/engine (core, util, mpi), tests/engine/render,
+# tests/engine/dart, tests/qd (and qd/nn), tests/tasks/{hexapod,run,analysis,compare,render}.
+# the optional parts' suites are built only with the part (RUDA_MPI, RUDA_RENDER, RUDA_DART)
+
 # engine suites; the thread-related ones also run under ThreadSanitizer (tools/test.sh)
 add_executable(engine_tests
   engine/batch_evaluator_test.cc
   engine/controller_test.cc
   engine/episode_test.cc
   engine/genome_file_test.cc
-  engine/mpi_messages_test.cc
+  engine/mpi/mpi_messages_test.cc
   engine/mujoco_model_test.cc
   engine/orientation_test.cc
   engine/replay_test.cc
   engine/result_queue_test.cc
   engine/servo_test.cc
+  engine/util/atomic_file_test.cc
+  engine/util/child_process_test.cc
+  engine/util/file_read_test.cc
+  engine/util/number_format_test.cc
+  engine/util/quantiles_test.cc
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(engine_tests PRIVATE ruda_engine Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(engine_tests PRIVATE ruda_engine ruda_mpi Eigen3::Eigen GTest::gtest_main)
 # timeouts sized for the lab's servo, whose solver makes an episode about 3x the position
 # servo's (README "Speed"), and for the sanitizer builds, 2-3x slower again
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # rendering: OSMesa, PNG and ffmpeg
-add_executable(render_tests
-  engine/image_test.cc
-  engine/offscreen_renderer_test.cc
-  engine/video_writer_test.cc
-  tasks/elite_render_test.cc
-)
-target_include_directories(render_tests PRIVATE ${CMAKE_SOURCE_DIR} ${LODEPNG_INCLUDE_DIR})
-target_link_libraries(render_tests PRIVATE ruda_tasks_render ${LODEPNG_LIBRARY} GTest::gtest_main)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+if(RUDA_RENDER_BUILT)
+  add_executable(render_tests
+    engine/render/image_test.cc
+    engine/render/offscreen_renderer_test.cc
+    engine/render/video_writer_test.cc
+    tasks/render/elite_render_test.cc
+  )
+  target_include_directories(render_tests PRIVATE ${CMAKE_SOURCE_DIR} ${LODEPNG_INCLUDE_DIR})
+  target_link_libraries(render_tests PRIVATE ruda_tasks_render ${LODEPNG_LIBRARY} GTest::gtest_main)
+  gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
 
-# the DART backend, when it is built
-if(TARGET ruda_dart)
-  add_executable(dart_tests engine/dart_backend_test.cc)
+# the DART backend, when it is built; the module is named to the tests (the binary finds it
+# beside itself)
+if(RUDA_DART_BUILT)
+  set(DART_MODULE_ENVIRONMENT RUDA_DART_MODULE=$<TARGET_FILE:ruda_dart>)
+  add_executable(dart_tests engine/dart/dart_backend_test.cc)
   target_include_directories(dart_tests PRIVATE ${CMAKE_SOURCE_DIR})
-  target_link_libraries(dart_tests PRIVATE ruda_engine GTest::gtest_main)
-  gtest_discover_tests(dart_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  target_link_libraries(dart_tests PRIVATE ruda_dart_client GTest::gtest_main)
+  gtest_discover_tests(dart_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                       ENVIRONMENT ${DART_MODULE_ENVIRONMENT})
 endif()
 
 # QD suites: no physics
 add_executable(qd_tests
   qd/archive_test.cc
   qd/container_size_control_test.cc
-  qd/conv_autoencoder_test.cc
   qd/descriptor_normalisation_test.cc
   qd/descriptor_source_test.cc
-  qd/nn_layers_test.cc
+  qd/nn/conv_autoencoder_test.cc
+  qd/nn/nn_layers_test.cc
   qd/pca_encoder_test.cc
   qd/qd_loop_test.cc
   qd/relevance_test.cc
   qd/variation_test.cc
 )
 target_include_directories(qd_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(qd_tests PRIVATE ruda_qd GTest::gtest_main)
+target_link_libraries(qd_tests PRIVATE ruda_nn GTest::gtest_main)
 gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # tasks: the simulation bound to the QD code
 add_executable(tasks_tests
-  tasks/atomic_file_test.cc
-  tasks/downstream_task_test.cc
-  tasks/elite_selection_test.cc
-  tasks/engine_comparison_test.cc
-  tasks/experiment_test.cc
-  tasks/hand_coded_grids_test.cc
-  tasks/hexapod_scorer_test.cc
-  tasks/navigation_resimulation_test.cc
-  tasks/numerical_faults_test.cc
-  tasks/run_config_test.cc
-  tasks/run_folder_test.cc
-  tasks/statistics_test.cc
+  tasks/analysis/analysis_test.cc
+  tasks/analysis/gnuplot_test.cc
+  tasks/analysis/statistics_test.cc
+  tasks/compare/compare_report_test.cc
+  tasks/compare/engine_comparison_test.cc
+  tasks/hexapod/downstream_task_test.cc
+  tasks/hexapod/hand_coded_grids_test.cc
+  tasks/hexapod/hexapod_scorer_test.cc
+  tasks/hexapod/navigation_resimulation_test.cc
+  tasks/run/elite_selection_test.cc
+  tasks/run/experiment_test.cc
+  tasks/run/numerical_faults_test.cc
+  tasks/run/run_config_test.cc
+  tasks/run/run_folder_test.cc
+  tasks/run/sweep_test.cc
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(tasks_tests PRIVATE ruda_tasks GTest::gtest_main)
-gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
+target_link_libraries(tasks_tests PRIVATE ruda_run ruda_analysis ruda_compare GTest::gtest_main)
+gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800
+                     ENVIRONMENT "${DART_MODULE_ENVIRONMENT}")
 
 # fuzz targets, one per reader of outside input (tests/fuzz): every build replays their corpora
 # (seeds, inputs the fuzzer found interesting, crash reproducers); with RUDA_FUZZ they are
@@ -87,7 +105,7 @@ foreach(target config genome_file npy checkpoint run_folder mjcf)
     set(replay "")
   endif()
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR})
-  target_link_libraries(fuzz_${target} PRIVATE ruda_tasks)
+  target_link_libraries(fuzz_${target} PRIVATE ruda_run)
   add_test(NAME fuzz.${target}.corpus
            COMMAND fuzz_${target} ${replay} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
 endforeach()
@@ -133,7 +151,7 @@ ruda_cli_test(cli.run_resume_needs_a_run_folder 1 "ruda: error: .*is not a run f
 ruda_cli_test(cli.run_unknown_variant 2 "ruda: error: --variant: nope not in"
               ${RUDA_BIN} run --variant nope)
 # under mpirun, when MPI is built: 3 ranks equal a local run, faults end the job, sweeps
-if(MPIEXEC_EXECUTABLE)
+if(RUDA_MPI_BUILT AND MPIEXEC_EXECUTABLE)
   foreach(mode equal faults sweep)
     add_test(NAME cli.mpi_${mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/mpi_test.sh ${RUDA_BIN} ${mode})
@@ -159,6 +177,11 @@ add_test(NAME cli.run_killed_and_resumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN})
 set_tests_properties(cli.run_killed_and_resumed PROPERTIES TIMEOUT 1800)
 
+# a genome file: a walker's controller
+string(REPEAT "0.3, -0.2, " 154 GENOME_VALUES)
+string(REGEX REPLACE ", $" "" GENOME_VALUES "${GENOME_VALUES}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/walker.json "{\"genome\": [${GENOME_VALUES}]}")
+if(RUDA_RENDER_BUILT)
 # ruda render: a small run to render from (prepared once), the files it writes, and bad input
 set(RENDER_RUN ${CMAKE_CURRENT_BINARY_DIR}/render-run)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_run.json
@@ -193,24 +216,39 @@ ruda_cli_test(cli.render_odd_size 1 "ruda: error: --width and --height must be e
 # MuJoCo's GL loader picks EGL before OSMesa: the binary must not pull libEGL in
 add_test(NAME cli.render_binary_does_not_link_egl
          COMMAND sh -c "ldd '${RUDA_BIN}' | grep -q libOSMesa && ! ldd '${RUDA_BIN}' | grep -q libEGL")
-string(REPEAT "0.3, -0.2, " 154 GENOME_VALUES)
-string(REGEX REPLACE ", $" "" GENOME_VALUES "${GENOME_VALUES}")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/walker.json "{\"genome\": [${GENOME_VALUES}]}")
 ruda_cli_test(cli.render_genome_file 0 "video:  .*walker.mp4.*poster: .*walker.png.*5 frames of 320x240"
               ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --seconds 0.5 --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
+
+else()
+  # a build without rendering refuses with the option and the packages
+  ruda_cli_test(cli.render_not_built 1 "ruda: error: this ruda was built without rendering .*-DRUDA_RENDER=ON"
+                ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
+endif()
 
 # ruda compare: a 5-controller comparison writes every file; bad input
 ruda_cli_test(cli.compare_two_sources 1 "ruda: error: give one of --random N, --genomes FILE, --run DIR"
               ${RUDA_BIN} compare --random 3 --genomes ${CMAKE_CURRENT_BINARY_DIR}/walker.json)
 ruda_cli_test(cli.compare_refuses_a_non_empty_folder 1 "ruda: error: .*not-empty exists and is not empty"
               ${RUDA_BIN} compare --random 3 --out ${CLI_FIXTURES}/not-empty)
-if(TARGET ruda_dart)
+if(RUDA_DART_BUILT)
   add_test(NAME cli.compare_five_controllers
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/compare-5)
   ruda_cli_test(cli.compare_unknown_detector 1 "ruda: error: unknown collision detector 'havok'"
                 ${RUDA_BIN} compare --random 2 --collision havok
                 --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
+else()
+  ruda_cli_test(cli.compare_not_built 1 "ruda: error: .*built without the DART backend .*-DRUDA_DART=ON"
+                ${RUDA_BIN} compare --random 2 --out ${CMAKE_CURRENT_BINARY_DIR}/compare-no-dart)
 endif()
+if(NOT RUDA_MPI_BUILT)
+  ruda_cli_test(cli.bench_mpi_not_built 1 "ruda: error: bench --mpi: this ruda was built without MPI .*-DRUDA_MPI=ON"
+                ${RUDA_BIN} bench --mpi --seconds 0.2)
+endif()
+
+# cmake --install: a relocatable tree (the model and the DART module found relative to bin/ruda)
+add_test(NAME cli.install_relocatable
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install-test ${RUDA_DART_BUILT})
 
 # ruda sweep and ruda analyze on a tiny grid of real runs
 add_test(NAME cli.sweep_and_analyze

@@ -6,15 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "engine/convergence.h"
-#include "engine/mpi_session.h"
+#include "engine/bench/convergence.h"
+#include "engine/bench/mpi_bench.h"
+#include "engine/bench/throughput.h"
+#include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
-#include "engine/throughput.h"
-#include "tasks/qd_benchmark.h"
-#include "tasks/render_benchmark.h"
+#include "engine/util/progress.h"
+#include "tasks/render/render_benchmark.h"
+#include "tasks/run/qd_benchmark.h"
 #include "tools/commands.h"
-#include "tools/mpi_bench.h"
-#include "tools/progress.h"
 
 namespace ruda {
 namespace {

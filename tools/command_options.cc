@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "engine/mpi_session.h"
+#include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
 #include "tools/commands.h"
 

@@ -6,12 +6,12 @@
 #include "engine/genome_file.h"
 #include "engine/mujoco_model.h"
 #include "engine/random_genomes.h"
-#include "tasks/compare_report.h"
-#include "tasks/elite_selection.h"
-#include "tasks/run_config.h"
-#include "tasks/run_folder.h"
+#include "engine/util/progress.h"
+#include "tasks/compare/compare_report.h"
+#include "tasks/run/elite_selection.h"
+#include "tasks/run/run_config.h"
+#include "tasks/run/run_folder.h"
 #include "tools/commands.h"
-#include "tools/progress.h"
 
 namespace ruda {
 namespace {

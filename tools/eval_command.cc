@@ -8,12 +8,13 @@
 #include <memory>
 
 #include "engine/batch_evaluator.h"
+#include "engine/controller.h"
 #include "engine/genome_file.h"
 #include "engine/random_genomes.h"
 #include "engine/result_json.h"
-#include "tasks/atomic_file.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/progress.h"
 #include "tools/commands.h"
-#include "tools/progress.h"
 
 namespace ruda {
 namespace {
@@ -108,8 +109,9 @@ CommandAction add_eval_command(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* sub = app.add_subcommand("eval", "evaluate genomes and print the results as JSON");
   auto* file = sub->add_option("--genome", o->genome_file,
-                               "JSON file: an array of 308 numbers, {\"genome\": [...]}, or a list "
-                               "of them ([[...], ...] or {\"genomes\": [...]})");
+                               "JSON file: an array of " + std::to_string(kGenomeSize) +
+                                   " numbers, {\"genome\": [...]}, or a list of them ([[...], "
+                                   "...] or {\"genomes\": [...]})");
   auto* random = sub->add_option("--random", o->random, "evaluate N random genomes")
                      ->check(CLI::Range(1, 100000000));
   file->excludes(random);

@@ -7,10 +7,9 @@
 #include <exception>
 #include <map>
 
-#include "engine/mpi_session.h"
-#ifdef RUDA_HAVE_MPI
-#include "engine/mpi_worker.h"
-#endif
+#include "engine/mpi/mpi_session.h"
+#include "engine/mpi/mpi_worker.h"
+#include "engine/util/build_info.h"
 #include "tools/commands.h"
 
 namespace {
@@ -23,11 +22,7 @@ int worker_threads(CLI::App* sub) {
 
 int serve_as_worker(CLI::App* sub) {
   try {
-#ifdef RUDA_HAVE_MPI
     ruda::serve_mpi_worker(worker_threads(sub));
-#else
-    static_cast<void>(sub);  // never here: without MPI every process is rank 0
-#endif
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ruda: error: MPI rank %d on %s: %s\n", ruda::mpi_world().rank,
                  ruda::mpi_world().host.c_str(), e.what());
@@ -45,7 +40,7 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ruda: MuJoCo batch simulation and Quality-Diversity (RUDA, AURORA) on a hexapod"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("ruda ") + RUDA_VERSION);
+  app.set_version_flag("--version", ruda::build_summary());
 
   std::map<CLI::App*, ruda::CommandAction> actions;
   auto add = [&](ruda::CommandAction action) { actions[app.get_subcommands({}).back()] = action; };

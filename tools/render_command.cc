@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "engine/genome_file.h"
-#include "tasks/elite_render.h"
+#include "engine/util/progress.h"
+#include "tasks/render/elite_render.h"
 #include "tools/commands.h"
-#include "tools/progress.h"
 
 namespace ruda {
 namespace {

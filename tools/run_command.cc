@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "tasks/atomic_file.h"
-#include "tasks/experiment.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/progress.h"
+#include "tasks/run/experiment.h"
 #include "tools/commands.h"
-#include "tools/progress.h"
 
 namespace ruda {
 namespace {
@@ -29,17 +29,6 @@ struct RunOptions {
   CLI::Option *task_opt, *variant_opt, *iterations_opt, *seed_opt, *threads_opt, *model_opt;
 };
 
-std::string eta(double seconds) {
-  char buf[32];
-  const long s = static_cast<long>(seconds);
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  }
-  return buf;
-}
-
 // a progress line on a terminal; a plain line every 30 s in a log
 class RunDisplay {
  public:
@@ -47,18 +36,13 @@ class RunDisplay {
     const IterationStats& s = *p.stats;
     const int done = s.iteration + 1;
     const auto now = std::chrono::steady_clock::now();
-    if (first_iteration_ < 0) {
-      first_iteration_ = s.iteration;
-      start_ = now;
-    }
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = elapsed > 0 ? (done - first_iteration_) / elapsed : 0;
-    const double remaining = rate > 0 ? (p.iterations - done) / rate : 0;
+    clock_.update(s.iteration);  // from the first iteration this process saw (a resume's)
     char line[256];
     std::snprintf(line, sizeof line,
                   "iteration %d/%d  archive %zu  %.1f evals/s  task %.4g  container %.4g  ETA %s",
                   done, p.iterations, s.archive_size, s.evals_per_s, p.task_score,
-                  p.container_score, eta(remaining).c_str());
+                  p.container_score,
+                  format_duration(clock_.seconds_left(p.iterations - 1)).c_str());
     if (tty_) {
       if (now - last_ < std::chrono::milliseconds(200) && done < p.iterations) return;
       std::fprintf(stderr, "\r\033[K%s", line);
@@ -75,8 +59,8 @@ class RunDisplay {
 
  private:
   bool tty_ = isatty(STDERR_FILENO);
-  int first_iteration_ = -1;
-  std::chrono::steady_clock::time_point start_, last_{};
+  RateClock clock_;
+  std::chrono::steady_clock::time_point last_{};
 };
 
 // a folder that can take a new run: absent (created) or empty, and writable
@@ -103,40 +87,53 @@ void prepare_folder(const std::string& dir) {
   if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
 }
 
+// a resumed run's configuration, once what a kill in the middle of a write left behind is
+// removed; false when the run has finished already
+bool read_resumed_config(const std::string& dir, RunConfig& config) {
+  const std::string saved = (fs::path(dir) / "config.json").string();
+  if (!fs::exists(saved)) {
+    // only a temporary config.json: killed while starting, before anything worth keeping
+    const bool killed_starting = fs::is_directory(dir) && remove_atomic_temporaries(dir) > 0;
+    throw std::runtime_error(dir + " is not a run folder (no config.json" +
+                             (killed_starting ? ": it was killed while starting; start it "
+                                                "again with --out " +
+                                                    dir + ")"
+                                              : ")"));
+  }
+  read_config_file(saved, config);
+  if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
+  // what a kill in the middle of a write left behind (a checkpoint's is ~20 MB), in the archive,
+  // videos/ and anywhere else below the run
+  remove_atomic_temporaries(dir, true);
+  return !fs::exists(fs::path(dir) / "summary.json");
+}
+
+// a new run's configuration: the --config file, then the options given
+RunConfig new_run_config(const RunOptions& o) {
+  RunConfig config;
+  if (!o.config_file.empty()) read_config_file(o.config_file, config);
+  if (*o.task_opt) config.task = o.task;
+  if (*o.variant_opt) config.variant = o.variant;
+  if (*o.iterations_opt) config.iterations = o.iterations;
+  if (*o.seed_opt) config.seed = o.seed;
+  if (*o.model_opt) config.model = o.model;
+  if (config.model.empty()) config.model = default_model_path();
+  config.validate();
+  return config;
+}
+
 int run_experiment(const RunOptions& o) {
   // resolve the configuration and the folder
   RunConfig config;
   std::string dir;
   if (!o.resume.empty()) {
     dir = o.resume;
-    const std::string saved = (fs::path(dir) / "config.json").string();
-    if (!fs::exists(saved)) {
-      // only a temporary config.json: killed while starting, before anything worth keeping
-      const bool killed_starting = fs::is_directory(dir) && remove_atomic_temporaries(dir) > 0;
-      throw std::runtime_error(dir + " is not a run folder (no config.json" +
-                               (killed_starting ? ": it was killed while starting; start it "
-                                                  "again with --out " +
-                                                      dir + ")"
-                                                : ")"));
-    }
-    read_config_file(saved, config);
-    if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
-    // what a kill in the middle of a write left behind (a checkpoint's is ~20 MB)
-    remove_atomic_temporaries(dir);
-    remove_atomic_temporaries((fs::path(dir) / "archive").string());
-    if (fs::exists(fs::path(dir) / "summary.json")) {
+    if (!read_resumed_config(dir, config)) {
       std::printf("%s: finished already; nothing to do\n", dir.c_str());
       return 0;
     }
   } else {
-    if (!o.config_file.empty()) read_config_file(o.config_file, config);
-    if (*o.task_opt) config.task = o.task;
-    if (*o.variant_opt) config.variant = o.variant;
-    if (*o.iterations_opt) config.iterations = o.iterations;
-    if (*o.seed_opt) config.seed = o.seed;
-    if (*o.model_opt) config.model = o.model;
-    if (config.model.empty()) config.model = default_model_path();
-    config.validate();
+    config = new_run_config(o);
     dir = o.out.empty() ? default_run_folder(config) : o.out;
   }
   if (*o.threads_opt) config.threads = o.threads;  // never changes results

@@ -18,6 +18,16 @@ tools/setup.sh
 stage "tests (Release)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
+# the minimal build: no MPI, no rendering, no DART (README "Builds"); ruda still builds, its
+# suites pass, and the commands that need a missing part refuse with the option to build it.
+# ccache gives it the Release build's objects; the kill campaigns and the soak are left to the
+# Release stage (they exercise no optional part)
+stage "tests (minimal build: -DRUDA_MPI=OFF -DRUDA_RENDER=OFF -DRUDA_DART=OFF)"
+cmake -S . -B build-minimal -DRUDA_MPI=OFF -DRUDA_RENDER=OFF -DRUDA_DART=OFF >/dev/null
+cmake --build build-minimal -j"$jobs"
+ctest --test-dir build-minimal --output-on-failure -j"$jobs" \
+  -E 'cli.run_fault_injection|cli.run_killed_and_resumed|cli.soak'
+
 # the MPI fault tests (killed and stopped ranks, 100 s under ASan), the kill campaigns (one run
 # killed and resumed, the fault injection), the MPI sweep and the soak check process behaviour
 # (exit codes, files left, throughput and memory over minutes), which the Release stage covers;
@@ -50,7 +60,7 @@ TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_mod
 stage "fuzzing (libFuzzer, clang + ASan + UBSan)"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DRUDA_SANITIZE=address,undefined -DRUDA_FUZZ=ON \
-  -DCMAKE_DISABLE_FIND_PACKAGE_DART=ON >/dev/null
+  -DRUDA_DART=OFF >/dev/null
 cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_genome_file fuzz_npy fuzz_checkpoint \
   fuzz_run_folder fuzz_mjcf
 tools/fuzz.sh build-fuzz "${RUDA_FUZZ_SECONDS:-30}"

@@ -8,6 +8,7 @@
 #include "engine/episode.h"
 #include "engine/hexapod.h"
 #include "tests/engine/test_models.h"
+#include "tests/engine/util/test_files.h"
 
 namespace ruda {
 namespace {
@@ -17,25 +18,16 @@ std::string read_hexapod_xml() {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const MujocoError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(MujocoModelTest, MissingFileIsAnErrorNotAnExit) {
-  EXPECT_EQ(error_of([] { load_model("/no/such/hexapod.xml"); }),
+  EXPECT_EQ(testing::error_message<MujocoError>([] { load_model("/no/such/hexapod.xml"); }),
             "model file not found: /no/such/hexapod.xml");
 }
 
 TEST(MujocoModelTest, MalformedXmlIsAnErrorNamingTheProblem) {
-  std::string msg = error_of([] { load_model_from_string("<mujoco><worldbody><body>"); });
+  std::string msg = testing::error_message<MujocoError>(
+      [] { load_model_from_string("<mujoco><worldbody><body>"); });
   EXPECT_NE(msg.find("cannot load model"), std::string::npos) << msg;
-  msg = error_of([] {
+  msg = testing::error_message<MujocoError>([] {
     load_model_from_string(
         "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></worldbody></mujoco>");
   });
@@ -76,13 +68,16 @@ TEST(MujocoModelTest, ModelWithoutALegIsAnErrorNamingIt) {
   std::string xml =
       std::regex_replace(read_hexapod_xml(), std::regex("name=\"foot_3\""), "name=\"toe_3\"");
   ModelPtr m = load_model_from_string(xml);
-  EXPECT_EQ(error_of([&] { find_hexapod_layout(m.get()); }), "model has no geom named 'foot_3'");
+  EXPECT_EQ(testing::error_message<MujocoError>([&] { find_hexapod_layout(m.get()); }),
+            "model has no geom named 'foot_3'");
 }
 
 TEST(MujocoModelTest, TimestepThatDoesNotDivideTheControlPeriodIsAnError) {
   ModelPtr m(mj_copyModel(nullptr, testing::hexapod_model()));
   m->opt.timestep = 0.003;
-  EXPECT_NE(error_of([&] { make_episode_plan(m.get()); }).find("does not divide"),
+  EXPECT_NE(testing::error_message<MujocoError>([&] {
+              make_episode_plan(m.get());
+            }).find("does not divide"),
             std::string::npos);
 }
 

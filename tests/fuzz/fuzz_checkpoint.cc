@@ -3,8 +3,8 @@
 // refused first, tested in tasks/experiment_test.cc).
 #include <cstring>
 
-#include "engine/binary_io.h"
-#include "tasks/checkpoint.h"
+#include "engine/util/binary_io.h"
+#include "tasks/run/checkpoint.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 // The JSON run configuration (--config FILE, a run folder's config.json).
-#include "tasks/run_config.h"
+#include "tasks/run/run_config.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

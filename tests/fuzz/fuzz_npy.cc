@@ -1,5 +1,5 @@
 // The archive's .npy files (ruda render, analyze, compare --run read them back).
-#include "tasks/npy.h"
+#include "tasks/run/npy.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

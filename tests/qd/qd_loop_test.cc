@@ -6,8 +6,8 @@
 #include <cstring>
 #include <limits>
 
-#include "qd/conv_autoencoder.h"
 #include "qd/descriptor_normalisation.h"
+#include "qd/nn/conv_autoencoder.h"
 #include "qd/pca_encoder.h"
 #include "tests/qd/synthetic_scorer.h"
 
@@ -186,6 +186,16 @@ TEST(QdLoopTest, AnEliteOnKCopiesOfItselfDoesNotBlowUpTheThreshold) {
     last = s.threshold;
   }
   EXPECT_GT(loop.archive().size(), 20u);
+}
+
+// the genome's size is the task's to say: a loop left without it refuses to start
+TEST(QdLoopTest, AGenomeSizeMustBeGiven) {
+  SyntheticScorer scorer;
+  HandCodedDescriptors source(2);
+  EuclideanMetric euclid;
+  LoopConfig c = synthetic_config();
+  c.genome_size = 0;
+  EXPECT_THROW(QdLoop(c, scorer, source, euclid), std::invalid_argument);
 }
 
 }  // namespace

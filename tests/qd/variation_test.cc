@@ -58,7 +58,7 @@ TEST(VariationTest, SelectionIsUniformWithReplacementAndReproducible) {
 TEST(VariationTest, RandomGenomesFillTheBounds) {
   MutationConfig c;
   Rng rng(9);
-  Genome g = random_genome(1000, c, rng);
+  Genome g = uniform_genome(1000, c, rng);
   double lo = 1, hi = -1;
   for (double v : g) {
     lo = std::min(lo, v);

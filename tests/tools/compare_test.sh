@@ -17,7 +17,7 @@ done
 for p in "$out"/*.png; do
   [ "$(head -c 4 "$p" | tail -c 3)" = "PNG" ] || { echo "not a PNG: $p"; exit 1; }
 done
-if ls -A "$out" | grep -q -E 'partial|\.gp'; then echo "temporary files left"; exit 1; fi
+if ls -A "$out" | grep -q -E 'partial|\.gp|\.tmp-'; then echo "temporary files left"; exit 1; fi
 grep -q '"passes": true' "$out/compare.json"
 if grep -q '"passes": false' "$out/compare.json"; then echo "a reference case failed"; exit 1; fi
 grep -q "MuJoCo/DART" "$out.log"

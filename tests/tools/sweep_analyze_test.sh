@@ -32,7 +32,7 @@ done
 [ "$(wc -l < "$a/stats.csv")" -eq 5 ] || { echo "stats.csv rows"; exit 1; }
 grep -q "^forward,task_score,hc,ruda,2,2," "$a/stats.csv" || { echo "stats.csv content"; exit 1; }
 [ "$(head -1 "$a/data/curves-forward-ruda.csv")" = "iteration,task_median,task_q25,task_q75,container_median,container_q25,container_q75" ]
-if ls -A "$a" | grep -q -E 'partial|\.gp'; then echo "temporary files left"; exit 1; fi
+if ls -A "$a" | grep -q -E 'partial|\.gp|\.tmp-'; then echo "temporary files left"; exit 1; fi
 # a folder that is not a finished run is refused
 if "$ruda" analyze "$out/sweep/logs" 2> "$out/err.log"; then echo "accepted a non-run"; exit 1; fi
 grep -q "is not a run folder" "$out/err.log"

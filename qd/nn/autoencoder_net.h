@@ -1,0 +1,112 @@
+// The paper's convolutional auto-encoder as a sequence of layers over one flat parameter vector.
+//
+//   encoder: Conv1d(C -> F, k) ReLU, Conv1d(F -> F, k) ReLU, Linear(F (L - 2k + 2) -> H) ReLU,
+//            Linear(H -> Z)
+//   decoder: Linear(Z -> H) ReLU, Linear(H -> F (L - 3k + 3)) ReLU, ConvTranspose1d(F -> F, k)
+//            ReLU, ConvTranspose1d(F -> F, k) ReLU, ConvTranspose1d(F -> C, k)
+// with C = 18 streams, L = 30 samples, F = 128 filters, k = 3, H = 256, Z = 10 for the hexapod.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "qd/nn/nn_layers.h"
+#include "qd/rng.h"
+
+namespace ruda::nn {
+
+struct AutoEncoderShape {
+  int channels = 18;
+  int length = 30;
+  int filters = 128;
+  int kernel = 3;
+  int hidden = 256;
+  int latent = 10;
+};
+
+// activations of one forward pass: acts[0] is the input, acts[i + 1] layer i's output
+template <typename S>
+struct Workspace {
+  std::vector<Mat<S>> acts;
+  Mat<S> grad, next_grad;
+};
+
+template <typename S>
+class Sequential {
+ public:
+  void add(std::unique_ptr<Layer<S>> layer) {
+    offsets_.push_back(parameter_count_);
+    parameter_count_ += layer->parameter_count();
+    layers_.push_back(std::move(layer));
+  }
+  std::size_t parameter_count() const { return parameter_count_; }
+  std::size_t size() const { return layers_.size(); }
+  const Layer<S>& layer(std::size_t i) const { return *layers_[i]; }
+  std::size_t offset(std::size_t i) const { return offsets_[i]; }
+
+  // runs layers [first, last) on x; ws.acts[first] = x ... ws.acts[last] = the output
+  void forward(const S* params, const Mat<S>& x, Workspace<S>& ws, std::size_t first = 0,
+               std::size_t last = ~std::size_t{0}) const {
+    last = std::min(last, layers_.size());
+    ws.acts.resize(layers_.size() + 1);
+    ws.acts[first] = x;
+    for (std::size_t i = first; i < last; ++i)
+      layers_[i]->forward(params + offsets_[i], ws.acts[i], ws.acts[i + 1]);
+  }
+
+  // back-propagates dL/d(output) through every layer after a full forward pass; adds the
+  // parameter gradients to grads
+  void backward(const S* params, const Mat<S>& doutput, Workspace<S>& ws, S* grads) const {
+    ws.grad = doutput;
+    for (std::size_t i = layers_.size(); i-- > 0;) {
+      layers_[i]->backward(params + offsets_[i], ws.acts[i], ws.acts[i + 1], ws.grad,
+                           grads + offsets_[i], i > 0 ? &ws.next_grad : nullptr);
+      if (i > 0) std::swap(ws.grad, ws.next_grad);
+    }
+  }
+
+  // PyTorch's default: weights and biases uniform in +-1/sqrt(fan_in)
+  void initialise(S* params, Rng& rng) const {
+    for (std::size_t i = 0; i < layers_.size(); ++i) {
+      const auto fan_in = layers_[i]->fan_in();
+      if (fan_in == 0) continue;
+      const double bound = 1.0 / std::sqrt(static_cast<double>(fan_in));
+      for (std::size_t j = 0; j < layers_[i]->parameter_count(); ++j)
+        params[offsets_[i] + j] = static_cast<S>(rng.uniform(-bound, bound));
+    }
+  }
+
+ private:
+  std::vector<std::unique_ptr<Layer<S>>> layers_;
+  std::vector<std::size_t> offsets_;
+  std::size_t parameter_count_ = 0;
+};
+
+// the auto-encoder; *encoder_layers is set to the number of layers up to the latent
+template <typename S>
+Sequential<S> make_autoencoder(const AutoEncoderShape& s, std::size_t* encoder_layers) {
+  Sequential<S> net;
+  const int l1 = s.length - s.kernel + 1, l2 = l1 - s.kernel + 1;
+  net.add(std::make_unique<Conv1d<S>>(s.channels, s.filters, s.kernel, s.length));
+  net.add(std::make_unique<Relu<S>>(s.filters * l1));
+  net.add(std::make_unique<Conv1d<S>>(s.filters, s.filters, s.kernel, l1));
+  net.add(std::make_unique<Relu<S>>(s.filters * l2));
+  net.add(std::make_unique<Linear<S>>(s.filters * l2, s.hidden));
+  net.add(std::make_unique<Relu<S>>(s.hidden));
+  net.add(std::make_unique<Linear<S>>(s.hidden, s.latent));
+  *encoder_layers = net.size();
+  // the decoder grows the length by k - 1 per transposed convolution: three of them
+  const int d0 = s.length - 3 * (s.kernel - 1), d1 = d0 + s.kernel - 1, d2 = d1 + s.kernel - 1;
+  net.add(std::make_unique<Linear<S>>(s.latent, s.hidden));
+  net.add(std::make_unique<Relu<S>>(s.hidden));
+  net.add(std::make_unique<Linear<S>>(s.hidden, s.filters * d0));
+  net.add(std::make_unique<Relu<S>>(s.filters * d0));
+  net.add(std::make_unique<ConvTranspose1d<S>>(s.filters, s.filters, s.kernel, d0));
+  net.add(std::make_unique<Relu<S>>(s.filters * d1));
+  net.add(std::make_unique<ConvTranspose1d<S>>(s.filters, s.filters, s.kernel, d1));
+  net.add(std::make_unique<Relu<S>>(s.filters * d2));
+  net.add(std::make_unique<ConvTranspose1d<S>>(s.filters, s.channels, s.kernel, d2));
+  return net;
+}
+
+}  // namespace ruda::nn

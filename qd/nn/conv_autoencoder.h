@@ -1,0 +1,84 @@
+// The paper's auto-encoder as an encoder: training with Adam and early stopping.
+//
+// Training (the lab's AURORA settings): features z-scored (std + 1e-3) anew at each training;
+// with more than 500 rows, a 75/25 train/validation split drawn anew every epoch, otherwise
+// training and validation on all rows; mini-batches of batch_size in a fresh random order every
+// epoch; MSE loss; Adam; stop when the validation loss has not improved for `patience` epochs
+// (or after max_epochs) and keep the best weights. Weights and Adam's state carry over between
+// trainings.
+//
+// Determinism: a mini-batch is cut into `lanes` fixed slices whose gradients are computed in
+// parallel and summed in slice order, and Eigen runs single-threaded inside each, so the result
+// does not depend on the number of threads.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "qd/encoder.h"
+#include "qd/nn/autoencoder_net.h"
+
+namespace ruda {
+
+struct AutoEncoderConfig {
+  nn::AutoEncoderShape shape;
+  double learning_rate = 1e-3;
+  double beta1 = 0.9;
+  double beta2 = 0.999;
+  double adam_epsilon = 1e-8;
+  int batch_size = 128;
+  int max_epochs = 50;
+  int patience = 3;
+  double validation_share = 0.25;
+  int split_above = 500;  // rows needed before a validation split is drawn
+  int lanes = 8;          // fixed parallel slices of a mini-batch
+  int threads = 0;        // 0: OpenMP's default
+};
+
+class ConvAutoEncoder : public Encoder {
+ public:
+  // weights initialised from rng (uniform +-1/sqrt(fan_in))
+  ConvAutoEncoder(AutoEncoderConfig config, Rng& rng);
+
+  int latent_dimension() const override { return config_.shape.latent; }
+  int input_dimension() const override { return config_.shape.channels * config_.shape.length; }
+  TrainingReport train(const RowMatrix& observations, Rng& rng) override;
+  RowMatrix encode(const RowMatrix& observations) const override;
+  double reconstruction_loss(const RowMatrix& observations) const override;
+
+  std::size_t parameter_count() const { return params_.size(); }
+
+  // everything training changes: weights, Adam's moments and step, the feature scaling
+  struct State {
+    Eigen::VectorXf params, adam_m, adam_v;
+    long adam_t = 0;
+    FeatureScaling scaling;
+  };
+  State state() const { return {params_, adam_m_, adam_v_, adam_t_, scaling_}; }
+  // throws std::invalid_argument when the sizes do not match this network
+  void set_state(State s);
+  const AutoEncoderConfig& config() const { return config_; }
+
+ private:
+  using Mat = nn::Mat<float>;
+
+  // (features x n) normalised columns for the given rows of x
+  Mat columns(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows, std::size_t begin,
+              std::size_t end) const;
+  // one Adam step on the rows [begin, end) of order; returns the summed squared error
+  double step(const RowMatrix& scaled, const std::vector<Eigen::Index>& order, std::size_t begin,
+              std::size_t end);
+  // mean squared error over the given rows, in parallel chunks
+  double loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows) const;
+
+  AutoEncoderConfig config_;
+  std::size_t encoder_layers_;  // set by make_autoencoder: declared before net_, initialised first
+  nn::Sequential<float> net_;
+  Eigen::VectorXf params_, adam_m_, adam_v_;
+  long adam_t_ = 0;
+  FeatureScaling scaling_;
+  int threads_;
+  std::vector<Eigen::VectorXf> lane_grads_;
+};
+
+}  // namespace ruda

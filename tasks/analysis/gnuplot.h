@@ -1,0 +1,23 @@
+// Drawing figures with gnuplot (Debian gnuplot-nox, run as a process): a script whose outputs
+// appear under their names only when gnuplot succeeds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ruda {
+
+// runs `script` with gnuplot; every path of `outputs` must be written by the script under the
+// temporary name output_for gives and is renamed to PATH on success. throws std::runtime_error
+// with gnuplot's last message (or that it is missing), leaving no temporary behind. the script
+// and gnuplot's log are kept as temporaries of script_path only while it runs
+void run_gnuplot(const std::string& script, const std::string& script_path,
+                 const std::vector<std::string>& outputs);
+
+// the name a script writes `path` to: "set output '<output_for(path)>'"
+std::string output_for(const std::string& path);
+
+// text as a gnuplot string (double-quoted; line breaks kept)
+std::string gnuplot_quoted(const std::string& text);
+
+}  // namespace ruda

@@ -1,0 +1,266 @@
+#include "tasks/run/experiment.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/controller.h"
+#include "engine/mpi/make_evaluator.h"
+#include "engine/mpi/mpi_session.h"
+#include "engine/random_genomes.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/build_info.h"
+#include "engine/util/file_read.h"
+#include "engine/util/number_format.h"
+#include "qd/descriptor_normalisation.h"
+#include "qd/nn/conv_autoencoder.h"
+#include "tasks/hexapod/navigation_resimulation.h"
+#include "tasks/run/checkpoint.h"
+#include "tasks/run/run_folder.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// progress.csv's numbers: ten significant digits
+std::string csv_number(double x) { return format_number(x, 10); }
+
+// the binary that made the run: results are bit-identical only within one build (README "Builds")
+nlohmann::json build_json() {
+  const BuildInfo& b = build_info();
+  return {{"arch", b.arch},         {"flags", b.flags},
+          {"compiler", b.compiler}, {"build_type", b.build_type},
+          {"mpi", b.mpi},           {"render", b.render},
+          {"dart", b.dart}};
+}
+
+nlohmann::json number_or_null(double x) {
+  return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
+}
+
+}  // namespace
+
+Experiment::Experiment(RunConfig config, std::string dir)
+    : config_(std::move(config)),
+      dir_(std::move(dir)),
+      variant_(config_.variant_kind()),
+      qd_task_(make_qd_task(config_.task_kind())),
+      buffer_(static_cast<std::size_t>(config_.buffer_size)) {
+  config_.validate();
+  if (config_.model.empty()) config_.model = default_model_path();
+  model_ = load_model(config_.model);
+  evaluator_ = make_evaluator(model_.get(), config_.model, config_.threads);
+
+  // the task's fitness for the variants that have one; the hand-coded descriptor for HC
+  FitnessFunction fitness = variant_has_fitness(variant_) ? qd_task_.fitness : FitnessFunction{};
+  DescriptorFunction descriptor =
+      variant_ == Variant::kHc ? qd_task_.descriptor : DescriptorFunction{};
+  scorer_ = std::make_unique<HexapodScorer>(*evaluator_, fitness, descriptor);
+
+  if (variant_learns(variant_)) {
+    AutoEncoderConfig ae;
+    ae.shape.latent = config_.latent_dimension;
+    ae.learning_rate = config_.learning_rate;
+    ae.batch_size = config_.encoder_batch_size;
+    ae.max_epochs = config_.encoder_max_epochs;
+    ae.patience = config_.encoder_patience;
+    ae.threads = config_.threads;
+    Rng init(mix_seed(config_.seed ^ 0xae));  // the encoder's own initialisation stream
+    auto encoder = std::make_unique<ConvAutoEncoder>(ae, init);
+    encoder_ = encoder.get();
+    auto learned = std::make_unique<LearnedDescriptors>(std::move(encoder));
+    learned_ = learned.get();
+    source_ = std::move(learned);
+  } else if (variant_ == Variant::kHc) {
+    source_ = std::make_unique<HandCodedDescriptors>(qd_task_.descriptor_dimension);
+  } else {
+    source_ = std::make_unique<MeanStreamDescriptors>(kStreams, kSamples);
+  }
+  if (config_.normalise_descriptors && variant_ != Variant::kHc) {
+    source_ = std::make_unique<NormalisedDescriptors>(std::move(source_));
+  }
+
+  if (variant_uses_relevance(variant_)) {
+    metric_ = std::make_unique<RelevanceMetric>(buffer_, config_.relevance_k);
+  } else {
+    metric_ = std::make_unique<EuclideanMetric>();
+  }
+  task_ = make_downstream_task(config_.task_kind());
+  loop_ = std::make_unique<QdLoop>(config_.loop_config(), *scorer_, *source_, *metric_);
+  if (variant_uses_relevance(variant_)) loop_->use_relevance(*task_, buffer_, config_.task_period);
+  session_start_ = now_s();
+}
+
+Experiment::~Experiment() = default;
+
+void Experiment::start() {
+  write_run_file(dir_, "config.json", config_.to_json().dump(2) + "\n");
+  write_run_file(dir_, "progress.csv", progress_header());
+}
+
+void Experiment::resume() {
+  const fs::path ckpt = fs::path(dir_) / "checkpoint.bin";
+  const fs::path progress = fs::path(dir_) / "progress.csv";
+  if (!fs::exists(ckpt)) {
+    // killed before the first checkpoint: start over with the saved config
+    write_run_file(dir_, "progress.csv", progress_header());
+    return;
+  }
+  CheckpointData d = decode_checkpoint(read_file(ckpt.string()), ckpt.string());
+  // every parameter but the thread count, which never changes results, must agree
+  nlohmann::json saved = nlohmann::json::parse(d.config_json), current = config_.to_json();
+  saved.erase("threads");
+  current.erase("threads");
+  if (saved != current) {
+    throw std::runtime_error(ckpt.string() + " belongs to another configuration");
+  }
+  loop_->restore(d.counters);
+  loop_->rng().set_state(d.rng_state);
+  loop_->archive().restore(std::move(d.elites), std::move(d.descriptors));
+  loop_->archive().set_threshold(d.threshold);
+  buffer_.restore(std::move(d.buffer_members), std::move(d.buffer_descriptors), d.buffer_next);
+  if (learned_) {
+    learned_->set_ready(d.encoder_trained);
+    if (d.encoder) encoder_->set_state(std::move(*d.encoder));
+  }
+  task_score_ = d.task_score;
+  container_score_ = d.container_score;
+  wall_before_ = d.wall_s;
+  evaluation_s_ = d.evaluation_s;
+
+  // progress.csv back to what the checkpoint had seen
+  if (!fs::exists(progress) || fs::file_size(progress) < d.progress_bytes) {
+    throw std::runtime_error(progress.string() + " is shorter than its checkpoint says");
+  }
+  fs::resize_file(progress, d.progress_bytes);
+}
+
+void Experiment::checkpoint() {
+  CheckpointData d;
+  d.config_json = config_.to_json().dump();
+  d.counters = loop_->counters();
+  d.rng_state = loop_->rng().state();
+  d.threshold = loop_->archive().threshold();
+  d.elites = loop_->archive().elites();
+  d.descriptors = loop_->archive().descriptors();
+  d.buffer_next = buffer_.next();
+  d.buffer_members = buffer_.members();
+  d.buffer_descriptors = buffer_.descriptors();
+  if (learned_) {
+    d.encoder_trained = learned_->ready();
+    d.encoder = encoder_->state();
+  }
+  d.progress_bytes = fs::file_size(fs::path(dir_) / "progress.csv");
+  d.task_score = task_score_;
+  d.container_score = container_score_;
+  d.wall_s = wall_before_ + (now_s() - session_start_);
+  d.evaluation_s = evaluation_s_;
+  write_run_file(dir_, "checkpoint.bin", encode_checkpoint(d));
+}
+
+void Experiment::append_progress(const IterationStats& s, bool scored) {
+  std::string row =
+      std::to_string(s.iteration) + "," + std::to_string(s.archive_size) + "," +
+      csv_number(s.threshold) + "," + std::to_string(s.evaluated) + "," +
+      std::to_string(s.invalid) + "," + std::to_string(s.added) + "," + std::to_string(s.replaced) +
+      "," + std::to_string(s.rejected) + "," + csv_number(s.offspring_novelty_mean) + "," +
+      csv_number(s.offspring_novelty_max) + "," + csv_number(s.fitness_mean) + "," +
+      csv_number(s.fitness_max) + "," + std::to_string(s.encoder_updated ? 1 : 0) + "," +
+      csv_number(s.encoder_updated ? s.training.train_loss : NAN) + "," +
+      csv_number(s.encoder_updated ? s.training.validation_loss : NAN) + "," +
+      (s.encoder_updated ? std::to_string(s.training.epochs) : "") + "," +
+      std::to_string(s.refilled ? 1 : 0) + "," + std::to_string(s.lost_at_refill) + "," +
+      (s.relevant >= 0 ? std::to_string(s.relevant) : "") + "," + std::to_string(buffer_.size()) +
+      "," + csv_number(scored ? task_score_ : NAN) + "," +
+      csv_number(scored ? container_score_ : NAN) + "," + csv_number(s.evals_per_s) + "," +
+      csv_number(s.seconds) + "," + csv_number(s.evaluation_seconds) + "," +
+      csv_number(s.archive_seconds) + "," + csv_number(s.encoder_seconds) + "\n";
+  // one write per line: a reader (or a kill) never sees a partial row in the middle of the file
+  std::ofstream out(fs::path(dir_) / "progress.csv", std::ios::app | std::ios::binary);
+  out << row;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot append to " + dir_ + "/progress.csv");
+}
+
+bool Experiment::run(const std::function<void(const RunProgress&)>& on_iteration,
+                     const std::atomic<bool>* stop) {
+  double last_checkpoint = now_s();
+  while (loop_->next_iteration() < config_.iterations) {
+    IterationStats s = loop_->step();
+    evaluation_s_ += s.evaluation_seconds;
+    const bool last = s.iteration + 1 == config_.iterations;
+    const bool scored = s.iteration % config_.task_period == 0 || last;
+    if (scored) {
+      task_score_ = task_->task_score(loop_->archive());
+      container_score_ = task_->container_score(loop_->archive());
+    }
+    append_progress(s, scored);
+    if (on_iteration) {
+      on_iteration({&s, config_.iterations, task_score_, container_score_,
+                    wall_before_ + now_s() - session_start_});
+    }
+    const bool interrupted = stop && stop->load();
+    if (interrupted || (s.iteration + 1) % config_.checkpoint_iterations == 0 ||
+        now_s() - last_checkpoint > 60 * config_.checkpoint_minutes) {
+      checkpoint();
+      last_checkpoint = now_s();
+    }
+    if (interrupted && !last) return false;
+  }
+  finish();
+  return true;
+}
+
+void Experiment::finish() {
+  checkpoint();
+  write_archive_folder(dir_, loop_->archive(),
+                       variant_uses_relevance(variant_) ? &buffer_ : nullptr);
+  const double wall = wall_before_ + now_s() - session_start_;
+  nlohmann::json summary = {
+      {"task", config_.task},
+      {"variant", config_.variant},
+      {"seed", config_.seed},
+      {"iterations", loop_->next_iteration()},
+      {"task_score", number_or_null(task_score_)},
+      {"container_score", number_or_null(container_score_)},
+      {"archive_size", loop_->archive().size()},
+      {"threshold", loop_->archive().threshold()},
+      {"buffer_size", buffer_.size()},
+      {"evaluations", loop_->evaluations()},
+      {"invalid_evaluations", loop_->invalid_evaluations()},
+      {"evals_per_s", loop_->evaluations() / std::max(wall, 1e-9)},
+      {"simulation_evals_per_s", loop_->evaluations() / std::max(evaluation_s_, 1e-9)},
+      {"wall_s", wall},
+      {"threads", evaluator_->concurrency()},
+      {"mpi_ranks", mpi_world().size},
+      {"ruda_version", RUDA_VERSION},
+      {"mujoco_version", mujoco_version()},
+      {"build", build_json()},
+  };
+  if (config_.navigation_resimulate && config_.task_kind() == TaskKind::kNavigation) {
+    const auto& nav = static_cast<const NavigationTask&>(*task_);
+    ResimulationReport r = resimulate_navigation(nav, loop_->archive(), model_.get());
+    summary["task_score_resimulated"] = r.task_score;
+    summary["resimulated_actions"] = r.actions;
+    summary["resimulated_goals_reached"] = r.reached;
+    summary["resimulated_invalid_actions"] = r.invalid_actions;
+    summary["navigation_prediction_error_mean_m"] = r.prediction_error_mean;
+    summary["navigation_prediction_error_max_m"] = r.prediction_error_max;
+  }
+  write_run_file(dir_, "summary.json", summary.dump(2) + "\n");
+}
+
+std::string default_run_folder(const RunConfig& c) {
+  return timestamped_folder(c.task + "-" + c.variant + "-s" + std::to_string(c.seed));
+}
+
+}  // namespace ruda

@@ -1,0 +1,224 @@
+#include "tasks/run/run_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/controller.h"
+#include "engine/util/file_read.h"
+
+namespace ruda {
+namespace {
+
+using nlohmann::json;
+
+// one configurable field: how to read it from JSON, write it, and its range
+struct Field {
+  const char* name;
+  std::function<void(RunConfig&, const json&, const std::string&)> read;
+  std::function<json(const RunConfig&)> write;
+};
+
+std::string where(const std::string& source, const char* key) { return source + ": '" + key + "'"; }
+
+template <typename T>
+Field integer(const char* name, T RunConfig::*member, long long lo, long long hi) {
+  return {name,
+          [=](RunConfig& c, const json& v, const std::string& src) {
+            if (!v.is_number_integer()) {
+              throw std::invalid_argument(where(src, name) + " must be an integer");
+            }
+            const long long x = v.get<long long>();
+            if (x < lo || x > hi) {
+              throw std::invalid_argument(where(src, name) + " must be in [" + std::to_string(lo) +
+                                          ", " + std::to_string(hi) + "], got " +
+                                          std::to_string(x));
+            }
+            c.*member = static_cast<T>(x);
+          },
+          [=](const RunConfig& c) { return json(c.*member); }};
+}
+
+Field unsigned_integer(const char* name, std::uint64_t RunConfig::*member) {
+  return {name,
+          [=](RunConfig& c, const json& v, const std::string& src) {
+            if (!v.is_number_unsigned()) {
+              throw std::invalid_argument(where(src, name) + " must be a non-negative integer");
+            }
+            c.*member = v.get<std::uint64_t>();
+          },
+          [=](const RunConfig& c) { return json(c.*member); }};
+}
+
+// lo_open / hi_open: the bound itself is excluded
+Field real(const char* name, double RunConfig::*member, double lo, double hi, bool lo_open = false,
+           bool hi_open = false) {
+  return {name,
+          [=](RunConfig& c, const json& v, const std::string& src) {
+            if (!v.is_number()) throw std::invalid_argument(where(src, name) + " must be a number");
+            const double x = v.get<double>();
+            const bool ok =
+                std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+            if (!ok) {
+              std::ostringstream msg;
+              msg << where(src, name) << " must be in " << (lo_open ? "(" : "[") << lo << ", " << hi
+                  << (hi_open ? ")" : "]") << ", got " << x;
+              throw std::invalid_argument(msg.str());
+            }
+            c.*member = x;
+          },
+          [=](const RunConfig& c) { return json(c.*member); }};
+}
+
+Field text(const char* name, std::string RunConfig::*member,
+           std::function<void(const std::string&)> check = {}) {
+  return {name,
+          [=](RunConfig& c, const json& v, const std::string& src) {
+            if (!v.is_string()) throw std::invalid_argument(where(src, name) + " must be a string");
+            try {
+              if (check) check(v.get<std::string>());
+            } catch (const std::invalid_argument& e) {
+              throw std::invalid_argument(where(src, name) + ": " + e.what());
+            }
+            c.*member = v.get<std::string>();
+          },
+          [=](const RunConfig& c) { return json(c.*member); }};
+}
+
+Field boolean(const char* name, bool RunConfig::*member) {
+  return {name,
+          [=](RunConfig& c, const json& v, const std::string& src) {
+            if (!v.is_boolean())
+              throw std::invalid_argument(where(src, name) + " must be true or false");
+            c.*member = v.get<bool>();
+          },
+          [=](const RunConfig& c) { return json(c.*member); }};
+}
+
+const std::vector<Field>& fields() {
+  constexpr long long kBig = 1'000'000'000;
+  static const std::vector<Field> f = {
+      text("task", &RunConfig::task, [](const std::string& s) { parse_task(s); }),
+      text("variant", &RunConfig::variant, [](const std::string& s) { parse_variant(s); }),
+      integer("iterations", &RunConfig::iterations, 1, kBig),
+      unsigned_integer("seed", &RunConfig::seed),
+      integer("threads", &RunConfig::threads, 0, 1024),
+      text("model", &RunConfig::model),
+      integer("batch_size", &RunConfig::batch_size, 1, 1'000'000),
+      integer("initial_batches", &RunConfig::initial_batches, 1, 1000),
+      integer("target_size", &RunConfig::target_size, 0, 10'000'000),
+      real("alpha", &RunConfig::alpha, 0, 1, true),
+      integer("refill_period", &RunConfig::refill_period, 1, kBig),
+      real("epsilon", &RunConfig::epsilon, 0, 1, true, true),
+      integer("novelty_k", &RunConfig::novelty_k, 1, 10000),
+      real("mutation_eta", &RunConfig::mutation_eta, 0, 1e6, true),
+      real("mutation_rate", &RunConfig::mutation_rate, 0, 1),
+      boolean("normalise_descriptors", &RunConfig::normalise_descriptors),
+      integer("buffer_size", &RunConfig::buffer_size, 1, 1'000'000),
+      integer("relevance_k", &RunConfig::relevance_k, 1, 10000),
+      integer("task_period", &RunConfig::task_period, 1, kBig),
+      integer("latent_dimension", &RunConfig::latent_dimension, 1, 540),
+      real("learning_rate", &RunConfig::learning_rate, 0, 1, true),
+      integer("encoder_batch_size", &RunConfig::encoder_batch_size, 1, 1'000'000),
+      integer("encoder_max_epochs", &RunConfig::encoder_max_epochs, 1, 100000),
+      integer("encoder_patience", &RunConfig::encoder_patience, 1, 100000),
+      integer("encoder_first_gap", &RunConfig::encoder_first_gap, 1, kBig),
+      boolean("navigation_resimulate", &RunConfig::navigation_resimulate),
+      integer("checkpoint_iterations", &RunConfig::checkpoint_iterations, 1, kBig),
+      real("checkpoint_minutes", &RunConfig::checkpoint_minutes, 0, 1e6, true),
+  };
+  return f;
+}
+
+}  // namespace
+
+Variant parse_variant(const std::string& name) {
+  if (name == "ruda") return Variant::kRuda;
+  if (name == "aurora") return Variant::kAurora;
+  if (name == "rmes") return Variant::kRmes;
+  if (name == "mes") return Variant::kMes;
+  if (name == "hc") return Variant::kHc;
+  throw std::invalid_argument("unknown variant '" + name + "' (ruda, aurora, rmes, mes or hc)");
+}
+
+const char* variant_name(Variant v) {
+  switch (v) {
+    case Variant::kRuda:
+      return "ruda";
+    case Variant::kAurora:
+      return "aurora";
+    case Variant::kRmes:
+      return "rmes";
+    case Variant::kMes:
+      return "mes";
+    case Variant::kHc:
+      return "hc";
+  }
+  return "unknown";
+}
+
+bool variant_has_fitness(Variant v) {
+  return v == Variant::kAurora || v == Variant::kMes || v == Variant::kHc;
+}
+bool variant_uses_relevance(Variant v) { return v == Variant::kRuda || v == Variant::kRmes; }
+bool variant_learns(Variant v) { return v == Variant::kRuda || v == Variant::kAurora; }
+
+void RunConfig::apply_json(const json& j, const std::string& source) {
+  if (!j.is_object()) throw std::invalid_argument(source + ": expected a JSON object");
+  for (const auto& [key, value] : j.items()) {
+    const Field* field = nullptr;
+    for (const auto& f : fields()) {
+      if (key == f.name) field = &f;
+    }
+    if (!field) throw std::invalid_argument(source + ": unknown key '" + key + "'");
+    field->read(*this, value, source);
+  }
+}
+
+void RunConfig::validate() const { RunConfig(*this).apply_json(to_json(), "configuration"); }
+
+json RunConfig::to_json() const {
+  json j = json::object();
+  for (const auto& f : fields()) j[f.name] = f.write(*this);
+  return j;
+}
+
+std::size_t RunConfig::resolved_target() const {
+  return target_size > 0 ? static_cast<std::size_t>(target_size)
+                         : make_qd_task(task_kind()).default_target;
+}
+
+LoopConfig RunConfig::loop_config() const {
+  LoopConfig c;
+  c.batch_size = batch_size;
+  c.initial_batches = initial_batches;
+  c.genome_size = kGenomeSize;
+  c.encoder_first_gap = encoder_first_gap;
+  c.archive = {epsilon, novelty_k};
+  c.size_control = {resolved_target(), alpha, refill_period};
+  c.mutation = {mutation_eta, mutation_rate, kGenomeLower, kGenomeUpper};
+  c.seed = seed;
+  // z-scored descriptors keep their scale through encoder updates (README, QD core)
+  c.rescale_threshold_at_encoder_update = !normalise_descriptors;
+  return c;
+}
+
+void read_config_file(const std::string& path, RunConfig& config) {
+  parse_config_text(read_file(path, "config file"), path, config);
+}
+
+void parse_config_text(const std::string& text, const std::string& source, RunConfig& config) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(source + ": malformed JSON (" + e.what() + ")");
+  }
+  config.apply_json(j, source);
+}
+
+}  // namespace ruda

@@ -1,0 +1,85 @@
+#include "tasks/run/run_records.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tasks/hexapod/downstream_task.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+RunRecord read_run_record(const std::string& dir) {
+  RunRecord r;
+  r.dir = dir;
+  const fs::path folder(dir);
+  if (!fs::exists(folder / "config.json"))
+    throw std::runtime_error(dir + " is not a run folder (no config.json)");
+  read_config_file((folder / "config.json").string(), r.config);
+  const fs::path summary_path = folder / "summary.json";
+  std::ifstream summary(summary_path);
+  if (!summary) throw std::runtime_error(dir + " has not finished (no summary.json)");
+  nlohmann::json summary_json;
+  try {
+    summary >> summary_json;
+    r.final_task_score = summary_json.at("task_score").get<double>();
+    r.final_container_score = summary_json.at("container_score").get<double>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(summary_path.string() + ": " + e.what());
+  }
+
+  // the score columns of progress.csv, found by name
+  const fs::path progress_path = folder / "progress.csv";
+  std::ifstream progress(progress_path);
+  std::string line;
+  if (!progress || !std::getline(progress, line))
+    throw std::runtime_error("cannot read " + progress_path.string());
+  const auto header = split(line);
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    throw std::runtime_error(progress_path.string() + " has no column " + name);
+  };
+  const std::size_t it = column("iteration"), task = column("task_score"),
+                    container = column("container_score");
+  int row = 1;
+  while (std::getline(progress, line)) {
+    ++row;
+    const auto cells = split(line);
+    if (cells.size() != header.size()) {
+      throw std::runtime_error(progress_path.string() + ": row " + std::to_string(row) + " has " +
+                               std::to_string(cells.size()) + " cells, the header " +
+                               std::to_string(header.size()));
+    }
+    if (cells[task].empty()) continue;
+    try {
+      r.score_iterations.push_back(std::stoi(cells[it]));
+      r.task_scores.push_back(std::stod(cells[task]));
+      r.container_scores.push_back(std::stod(cells[container]));
+    } catch (const std::exception&) {
+      throw std::runtime_error(progress_path.string() + ": row " + std::to_string(row) +
+                               " is not numeric");
+    }
+  }
+  r.archive = read_archive_folder(dir);
+  for (const auto& e : r.archive.elites) {
+    r.elite_scores.push_back(elite_task_score(r.config.task_kind(), e));
+  }
+  return r;
+}
+
+}  // namespace ruda

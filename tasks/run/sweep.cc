@@ -1,0 +1,89 @@
+#include "tasks/run/sweep.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include "engine/util/child_process.h"
+#include "tasks/run/run_config.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+}  // namespace
+
+SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
+  for (const auto& t : o.tasks) parse_task(t);
+  for (const auto& v : o.variants) parse_variant(v);
+  if (!o.config.empty()) {
+    RunConfig c;
+    read_config_file(o.config, c);
+  }
+  if (o.iterations < 1 || o.jobs < 1) {
+    throw std::invalid_argument("--iterations and --jobs must be at least 1");
+  }
+  SweepPlan plan;
+  const fs::path out = o.out.empty() ? fs::path("results/sweep") : fs::path(o.out);
+  plan.folder = out.string();
+  fs::create_directories(out / "runs");
+  fs::create_directories(out / "logs");
+  plan.threads_per_run = static_cast<int>(
+      std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(o.jobs)));
+  const std::string threads = std::to_string(plan.threads_per_run);
+  for (const auto& t : o.tasks) {
+    for (const auto& v : o.variants) {
+      for (auto seed : o.seeds) {
+        const std::string name = t + "-" + v + "-s" + std::to_string(seed);
+        const std::string dir = (out / "runs" / name).string();
+        plan.run_dirs.push_back(dir);
+        if (fs::exists(fs::path(dir) / "summary.json")) continue;
+        std::vector<std::string> args = {ruda, "run"};
+        if (fs::exists(fs::path(dir) / "checkpoint.bin")) {
+          args.insert(args.end(), {"--resume", dir, "--threads", threads});
+        } else {
+          fs::remove_all(dir);  // a run that never reached its first checkpoint starts over
+          args.insert(args.end(),
+                      {"--task", t, "--variant", v, "--seed", std::to_string(seed), "--iterations",
+                       std::to_string(o.iterations), "--threads", threads});
+          if (!o.config.empty()) args.insert(args.end(), {"--config", o.config});
+          args.insert(args.end(), {"--out", dir});
+        }
+        plan.jobs.push_back({args, (out / "logs" / (name + ".log")).string()});
+      }
+    }
+  }
+  return plan;
+}
+
+int run_sweep_jobs(const std::vector<SweepJob>& jobs, int at_once,
+                   const std::function<void(std::size_t)>& progress) {
+  std::vector<ChildProcess> children;  // every run started, the finished ones reaped
+  children.reserve(jobs.size());
+  int running = 0, failed = 0;
+  std::size_t done = 0;
+  while (done < jobs.size()) {
+    while (running < at_once && children.size() < jobs.size()) {
+      // the run's stdin stays this process's, so a terminal's ^C reaches the runs as the sweep
+      const SweepJob& job = jobs[children.size()];
+      children.emplace_back(job.args, ChildOptions{ChildStream::kInherit, ChildStream::kLog,
+                                                   ChildStream::kLog, job.log, ""});
+      ++running;
+    }
+    const std::size_t ended = wait_for_any(children);
+    if (children[ended].wait() != 0) ++failed;
+    --running;
+    ++done;
+    if (progress) progress(done);
+  }
+  return failed;
+}
+
+std::string sweep_failure_message(int failed, const SweepPlan& plan) {
+  return std::to_string(failed) + " run(s) failed: see " +
+         (fs::path(plan.folder) / "logs").string() + "; run the sweep again to resume them";
+}
+
+}  // namespace ruda

@@ -1,0 +1,140 @@
+#include "engine/dart/dart_backend.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/batch_evaluator.h"
+#include "engine/controller.h"
+#include "engine/dart/dart_evaluator.h"
+#include "engine/random_genomes.h"
+#include "tests/engine/test_models.h"
+#include "tests/engine/util/test_files.h"
+
+namespace ruda {
+namespace {
+
+using testing::hexapod_model;
+using testing::results_identical;
+
+std::string error_of(const mjModel* m, const DartOptions& o = {}) {
+  return testing::error_message([&] { make_dart_model(m, o); });
+}
+
+TEST(DartBackendTest, MassesInertiasAndJointsAreTheModels) {
+  const mjModel* m = hexapod_model();
+  const auto dart = make_dart_model(m, {});
+  for (int b = 1; b < m->nbody; ++b) {
+    SCOPED_TRACE(mj_id2name(m, mjOBJ_BODY, b));
+    const DartBodyFacts f = dart->body(b);
+    EXPECT_DOUBLE_EQ(f.mass, m->body_mass[b]);
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(f.com[k], m->body_ipos[3 * b + k]);
+    // R diag(I) R^T, plus the hinge's armature about its axis
+    double R[9];
+    mju_quat2Mat(R, m->body_iquat + 4 * b);
+    const int j = m->body_jntadr[b];
+    const bool hinge = m->body_jntnum[b] == 1 && m->jnt_type[j] == mjJNT_HINGE;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        double expected = 0;
+        for (int k = 0; k < 3; ++k)
+          expected += R[3 * r + k] * m->body_inertia[3 * b + k] * R[3 * c + k];
+        if (hinge)
+          expected +=
+              m->dof_armature[m->jnt_dofadr[j]] * m->jnt_axis[3 * j + r] * m->jnt_axis[3 * j + c];
+        EXPECT_NEAR(f.inertia[3 * r + c], expected, 1e-15) << r << "," << c;
+      }
+    }
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_HINGE) continue;
+    SCOPED_TRACE(mj_id2name(m, mjOBJ_JOINT, j));
+    const DartJointFacts f = dart->joint(j);
+    EXPECT_EQ(f.limited, static_cast<bool>(m->jnt_limited[j]));
+    EXPECT_EQ(f.lower, m->jnt_range[2 * j]);
+    EXPECT_EQ(f.upper, m->jnt_range[2 * j + 1]);
+    EXPECT_EQ(f.damping, m->dof_damping[m->jnt_dofadr[j]]);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(f.axis[k], m->jnt_axis[3 * j + k]);
+  }
+  EXPECT_EQ(dart->timestep(), m->opt.timestep);
+  EXPECT_EQ(make_dart_model(m, {0.001, "bullet"})->timestep(), 0.001);
+}
+
+// a free body falling with no floor: semi-implicit Euler on both engines, against the analytic
+// z0 - g t^2 / 2, whose error after N steps is exactly g dt t / 2 for this integrator
+TEST(DartBackendTest, FreeFallMatchesTheAnalyticSolutionOnBothEngines) {
+  ModelPtr m = load_model_from_string(R"(
+    <mujoco><option timestep="0.005"/>
+      <worldbody><body name="ball" pos="0 0 1"><freejoint/>
+        <geom type="sphere" size="0.05" mass="0.3" contype="0" conaffinity="0"/>
+      </body></worldbody></mujoco>)");
+  const int steps = 60;
+  const double t = steps * m->opt.timestep, g = 9.81;
+  const double analytic = 1 - g * t * t / 2, integrator_error = g * m->opt.timestep * t / 2;
+
+  DataPtr d = make_data(m.get());
+  for (int i = 0; i < steps; ++i) mj_step(m.get(), d.get());
+  auto sim = make_dart_model(m.get(), {})->make_simulator();
+  sim->prepare();
+  for (int i = 0; i < steps; ++i) sim->step();
+
+  EXPECT_NEAR(d->qpos[2], analytic, integrator_error + 1e-9);
+  EXPECT_NEAR(sim->qpos()[2], analytic, integrator_error + 1e-9);
+  EXPECT_NEAR(d->qpos[2], analytic - integrator_error, 1e-9);
+  EXPECT_NEAR(sim->qpos()[2], analytic - integrator_error, 1e-9);
+  EXPECT_NEAR(sim->time(), t, 1e-12);
+}
+
+// neutral control: the robot settles on its feet; soft (MuJoCo) and hard (DART) contacts differ
+// by the MuJoCo feet's penetration, a few millimetres
+TEST(DartBackendTest, StandingHeightAgreesBetweenEnginesWithin5mm) {
+  const mjModel* m = hexapod_model();
+  const std::vector<Genome> neutral = {Genome(kGenomeSize, 0.0)};
+  BatchEvaluator mujoco(m, 1);
+  DartEvaluator dart(m, make_dart_model(m, {}), 1);
+  const auto a = mujoco.evaluate(neutral)[0];
+  const auto b = dart.evaluate(neutral)[0];
+  ASSERT_TRUE(a.valid() && b.valid()) << a.reason << b.reason;
+  EXPECT_GT(a.final_pose.z, 0.10);
+  EXPECT_NEAR(a.final_pose.z, b.final_pose.z, 0.005);
+  EXPECT_NEAR(b.final_pose.x, 0, 0.005);
+  EXPECT_NEAR(b.final_pose.y, 0, 0.005);
+  for (int l = 0; l < kLegs; ++l) EXPECT_GT(b.duty_factor[l], 0.9) << "leg " << l;
+}
+
+TEST(DartBackendTest, EpisodesAreDeterministicWhateverTheThreadCount) {
+  const mjModel* m = hexapod_model();
+  const auto model = make_dart_model(m, {});
+  const std::vector<Genome> genomes = random_genomes(4, 6);
+  DartEvaluator one(m, model, 1), two(m, model, 2);
+  const auto a = one.evaluate(genomes);
+  const auto again = one.evaluate(genomes);
+  const auto b = two.evaluate(genomes);
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    ASSERT_TRUE(a[i].valid()) << a[i].reason;
+    EXPECT_TRUE(results_identical(a[i], again[i])) << i;
+    EXPECT_TRUE(results_identical(a[i], b[i])) << i;
+  }
+}
+
+TEST(DartBackendTest, WhatCannotBeTranslatedIsAnErrorNamingIt) {
+  ModelPtr ball = load_model_from_string(R"(
+    <mujoco><worldbody><body name="arm"><joint name="shoulder" type="ball"/>
+      <geom type="capsule" size="0.02 0.1"/></body></worldbody></mujoco>)");
+  EXPECT_EQ(error_of(ball.get()),
+            "the DART backend cannot translate joint 'shoulder' (ball joint)");
+  ModelPtr mesh_like = load_model_from_string(R"(
+    <mujoco><worldbody><geom name="ground" type="plane" size="1 1 0.1"/>
+      <body name="a"><freejoint/><geom name="a" type="box" size="0.1 0.1 0.1" contype="1" conaffinity="1"/></body>
+      <body name="b" pos="1 0 0"><freejoint/><geom type="sphere" size="0.1"/></body>
+    </worldbody></mujoco>)");
+  EXPECT_NE(error_of(mesh_like.get()).find("more than one body attached to the world"),
+            std::string::npos);
+  EXPECT_NE(error_of(hexapod_model(), {0, "fcl"}).find("does not support this model's capsules"),
+            std::string::npos);
+  EXPECT_NE(error_of(hexapod_model(), {0, "havok"}).find("unknown collision detector 'havok'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace ruda

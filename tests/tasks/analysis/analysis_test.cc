@@ -1,0 +1,255 @@
+#include "tasks/analysis/analysis.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/mujoco_model.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/number_format.h"
+#include "engine/util/quantiles.h"
+#include "tasks/run/experiment.h"
+#include "tests/engine/util/test_files.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::fresh_folder;
+using testing::read_all;
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+// a CSV file as rows of (column, cell); no quoting (the analysis writes none)
+Table read_csv(const fs::path& p) {
+  std::istringstream in(read_all(p));
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  Table rows;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// the task and container scores each run's summary.json is given: set by hand so that the
+// comparison's answer is known exactly (hc below mes on both, one rank apart on the container)
+struct Scores {
+  const char* variant;
+  int seed;
+  double task, container;
+};
+const Scores kScores[] = {{"hc", 1, 1, 10}, {"hc", 2, 2, 30}, {"mes", 1, 3, 20}, {"mes", 2, 4, 40}};
+
+// four finished runs on forward (hc and mes, seeds 1 and 2), made once for the suite: the
+// smallest real runs, so that every file is as a run writes it
+class AnalysisTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fresh_folder("analysis"));
+    runs_ = new std::vector<std::string>;
+    for (const auto& s : kScores) {
+      RunConfig c;
+      c.task = "forward";
+      c.variant = s.variant;
+      c.seed = s.seed;
+      c.model = default_model_path();
+      c.iterations = 3;
+      c.batch_size = 8;
+      c.initial_batches = 1;
+      c.target_size = 40;
+      c.task_period = 2;
+      c.threads = 2;
+      const std::string dir =
+          (*root_ / "runs" / (std::string(s.variant) + "-s" + std::to_string(s.seed))).string();
+      fs::create_directories(dir);
+      Experiment e(c, dir);
+      e.start();
+      ASSERT_TRUE(e.run());
+      auto summary = nlohmann::json::parse(read_all(fs::path(dir) / "summary.json"));
+      summary["task_score"] = s.task;
+      summary["container_score"] = s.container;
+      write_file_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2));
+      runs_->push_back(dir);
+    }
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+    delete runs_;
+  }
+
+  // a fresh output folder for one test
+  static fs::path out(const std::string& name) {
+    const fs::path p = *root_ / name;
+    fs::remove_all(p);
+    return p;
+  }
+
+  static fs::path* root_;
+  static std::vector<std::string>* runs_;
+};
+
+fs::path* AnalysisTest::root_ = nullptr;
+std::vector<std::string>* AnalysisTest::runs_ = nullptr;
+
+TEST_F(AnalysisTest, FinalCsvHasARowPerRunInGroupAndSeedOrder) {
+  const fs::path o = out("final");
+  // given in another order: the rows follow (task, variant) and then the seed
+  const std::vector<std::string> given = {(*runs_)[3], (*runs_)[0], (*runs_)[2], (*runs_)[1]};
+  const AnalysisSummary s = analyze_runs(given, o.string());
+  EXPECT_EQ(s.runs, 4);
+  EXPECT_EQ(s.groups, 2);
+  const Table rows = read_csv(o / "final.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(i);
+    const auto& r = rows[i];
+    EXPECT_EQ(r.at("task"), "forward");
+    EXPECT_EQ(r.at("variant"), kScores[i].variant);
+    EXPECT_EQ(r.at("seed"), std::to_string(kScores[i].seed));
+    EXPECT_EQ(r.at("dir"), (*runs_)[i]);
+    EXPECT_EQ(r.at("task_score"), format_number(kScores[i].task, 10));
+    EXPECT_EQ(r.at("container_score"), format_number(kScores[i].container, 10));
+    // the archive read back is the one the run reported
+    const auto summary = nlohmann::json::parse(read_all(fs::path((*runs_)[i]) / "summary.json"));
+    EXPECT_EQ(r.at("archive_size"), std::to_string(summary["archive_size"].get<int>()));
+    for (const char* m : {"coverage_duty_factor", "coverage_body_orientation"}) {
+      const double v = std::stod(r.at(m));
+      EXPECT_GT(v, 0) << m;  // a non-empty archive fills some cells
+      EXPECT_LE(v, 100) << m;
+    }
+  }
+}
+
+TEST_F(AnalysisTest, StatsCsvComparesTheVariantsOnEveryMetric) {
+  const fs::path o = out("stats");
+  const AnalysisSummary s = analyze_runs(*runs_, o.string());
+  EXPECT_EQ(s.comparisons, 4);
+  const Table finals = read_csv(o / "final.csv");
+  const Table stats = read_csv(o / "stats.csv");
+  ASSERT_EQ(stats.size(), 4u);
+  const char* metrics[] = {"task_score", "container_score", "coverage_duty_factor",
+                           "coverage_body_orientation"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(metrics[k]);
+    const auto& r = stats[k];
+    EXPECT_EQ(r.at("task"), "forward");
+    EXPECT_EQ(r.at("metric"), metrics[k]);
+    EXPECT_EQ(r.at("variant_a"), "hc");
+    EXPECT_EQ(r.at("variant_b"), "mes");
+    EXPECT_EQ(r.at("n_a"), "2");
+    EXPECT_EQ(r.at("n_b"), "2");
+    // the medians are quantiles.h's of the runs' values in final.csv
+    std::map<std::string, std::vector<double>> values;
+    for (const auto& f : finals) values[f.at("variant")].push_back(std::stod(f.at(metrics[k])));
+    EXPECT_EQ(r.at("median_a"), format_number(median(values["hc"])));
+    EXPECT_EQ(r.at("median_b"), format_number(median(values["mes"])));
+    EXPECT_EQ(r.at("p_holm"), r.at("p"));     // one pair: a family of one
+    EXPECT_EQ(r.at("significant"), "false");  // 2 runs a side can never reach 0.05
+  }
+  // the scores set by hand: hc's two task scores hold ranks 1 and 2 (W = 3, U = 0, exact p =
+  // 2 / 6), their container scores ranks 1 and 3 (W = 4, U = 1, p = 2 * 2 / 6)
+  EXPECT_EQ(stats[0].at("median_a"), "1.5");
+  EXPECT_EQ(stats[0].at("median_b"), "3.5");
+  EXPECT_EQ(stats[0].at("w"), "3");
+  EXPECT_EQ(stats[0].at("p"), format_number(1.0 / 3));
+  EXPECT_EQ(stats[0].at("method"), "exact");
+  EXPECT_EQ(stats[1].at("median_a"), "20");
+  EXPECT_EQ(stats[1].at("median_b"), "30");
+  EXPECT_EQ(stats[1].at("w"), "4");
+  EXPECT_EQ(stats[1].at("p"), format_number(2.0 / 3));
+}
+
+TEST_F(AnalysisTest, TheReportHasTheTablesAndEveryFigureItLinks) {
+  const fs::path o = out("report");
+  const AnalysisSummary s = analyze_runs(*runs_, o.string());
+  EXPECT_EQ(s.report, (o / "report.md").string());
+  const std::string md = read_all(o / "report.md");
+  EXPECT_EQ(md.rfind("# Analysis of 4 runs\n", 0), 0u);
+  EXPECT_NE(md.find("\n## forward\n"), std::string::npos);
+  // median [25th, 75th] of the scores set by hand
+  EXPECT_NE(md.find("| hc | 2 | 1.5 [1.25, 1.75] | 20 [15, 25] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mes | 2 | 3.5 [3.25, 3.75] | 30 [25, 35] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| task score | hc | mes | 1.5 | 3.5 | 0.333 | 0.333 |"), std::string::npos)
+      << md;
+  // Figs. 3 (two), 2, 4, 5 (per variant) and 6 (two)
+  EXPECT_EQ(s.figures, 10);
+  const std::regex link(R"(!\[[^\]]*\]\((figures/[^)]+)\))");
+  int links = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator();
+       ++it) {
+    ++links;
+    const fs::path png = o / (*it)[1].str();
+    EXPECT_EQ(read_all(png).rfind("\x89PNG\r\n", 0), 0u) << png;
+  }
+  EXPECT_EQ(links, 10);
+  // the data behind them, and no temporary or gnuplot script anywhere
+  EXPECT_TRUE(fs::exists(o / "data" / "curves-forward-hc.csv"));
+  EXPECT_TRUE(fs::exists(o / "data" / "archive-forward-mes.csv"));
+  for (const auto& e : fs::recursive_directory_iterator(o)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << e.path();
+    EXPECT_NE(name, ".figures.gp") << e.path();
+  }
+}
+
+TEST_F(AnalysisTest, OneVariantHasNoComparisons) {
+  const fs::path o = out("one-variant");
+  const AnalysisSummary s = analyze_runs({(*runs_)[0], (*runs_)[1]}, o.string());
+  EXPECT_EQ(s.runs, 2);
+  EXPECT_EQ(s.groups, 1);
+  EXPECT_EQ(s.comparisons, 0);
+  EXPECT_EQ(s.figures, 7);
+  EXPECT_TRUE(read_csv(o / "stats.csv").empty());
+  EXPECT_NE(read_all(o / "report.md").find("One variant only: no comparisons."), std::string::npos);
+}
+
+TEST_F(AnalysisTest, AFolderThatIsNotAFinishedRunIsNamed) {
+  const fs::path bad = *root_ / "not-a-run";
+  fs::create_directories(bad);
+  const fs::path unfinished = *root_ / "unfinished";
+  fs::remove_all(unfinished);
+  fs::copy((*runs_)[0], unfinished, fs::copy_options::recursive);
+  fs::remove(unfinished / "summary.json");
+  auto error_of = [&](const std::vector<std::string>& dirs, const fs::path& o) {
+    try {
+      analyze_runs(dirs, o.string());
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const fs::path o = out("bad");
+  EXPECT_EQ(error_of({(*runs_)[0], bad.string()}, o),
+            bad.string() + " is not a run folder (no config.json)");
+  EXPECT_EQ(error_of({unfinished.string(), (*runs_)[1]}, o),
+            unfinished.string() + " has not finished (no summary.json)");
+  // every run is read before anything is written
+  EXPECT_FALSE(fs::exists(o));
+  EXPECT_THROW(analyze_runs({}, o.string()), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(o));
+}
+
+}  // namespace
+}  // namespace ruda

@@ -1,0 +1,82 @@
+#include "tasks/run/run_config.h"
+
+#include <gtest/gtest.h>
+
+namespace ruda {
+namespace {
+
+std::string error_of(const std::string& text) {
+  RunConfig c;
+  try {
+    c.apply_json(nlohmann::json::parse(text), "c.json");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunConfigTest, DefaultsAreThePapers) {
+  RunConfig c;
+  EXPECT_EQ(c.iterations, 15000);
+  EXPECT_EQ(c.batch_size, 128);
+  EXPECT_EQ(c.buffer_size, 200);
+  EXPECT_EQ(c.task_period, 10);
+  EXPECT_TRUE(c.normalise_descriptors);  // the lab's AURORA pipeline
+  EXPECT_EQ(c.to_json()["normalise_descriptors"], true);
+  EXPECT_EQ(c.resolved_target(), 5000u);
+  c.task = "navigation";
+  EXPECT_EQ(c.resolved_target(), 1500u);
+  LoopConfig l = c.loop_config();
+  EXPECT_EQ(l.mutation.eta, 10);
+  EXPECT_EQ(l.mutation.rate, 0.3);
+  EXPECT_EQ(l.archive.k, 15);
+  // z-scored descriptors keep their scale at encoder updates; raw latents need the rescale
+  EXPECT_FALSE(l.rescale_threshold_at_encoder_update);
+  c.normalise_descriptors = false;
+  EXPECT_TRUE(c.loop_config().rescale_threshold_at_encoder_update);
+}
+
+TEST(RunConfigTest, ErrorsNameTheKey) {
+  EXPECT_EQ(error_of(R"({"iteration": 5})"), "c.json: unknown key 'iteration'");
+  EXPECT_EQ(error_of(R"({"iterations": "5"})"), "c.json: 'iterations' must be an integer");
+  EXPECT_EQ(error_of(R"({"iterations": 2.5})"), "c.json: 'iterations' must be an integer");
+  EXPECT_EQ(error_of(R"({"iterations": 0})"),
+            "c.json: 'iterations' must be in [1, 1000000000], got 0");
+  EXPECT_EQ(error_of(R"({"epsilon": 1.0})"), "c.json: 'epsilon' must be in (0, 1), got 1");
+  EXPECT_EQ(error_of(R"({"alpha": "x"})"), "c.json: 'alpha' must be a number");
+  EXPECT_EQ(error_of(R"({"normalise_descriptors": 1})"),
+            "c.json: 'normalise_descriptors' must be true or false");
+  EXPECT_EQ(error_of(R"({"seed": -1})"), "c.json: 'seed' must be a non-negative integer");
+  EXPECT_NE(
+      error_of(R"({"variant": "map-elites"})").find("'variant': unknown variant 'map-elites'"),
+      std::string::npos);
+  EXPECT_EQ(error_of(R"([1, 2])"), "c.json: expected a JSON object");
+}
+
+TEST(RunConfigTest, JsonRoundTripsEveryField) {
+  RunConfig c;
+  c.task = "halfroll";
+  c.variant = "hc";
+  c.seed = 42;
+  c.alpha = 1e-5;
+  c.encoder_patience = 7;
+  RunConfig d;
+  d.apply_json(c.to_json(), "x");
+  EXPECT_EQ(d.to_json(), c.to_json());
+  EXPECT_EQ(d.variant_kind(), Variant::kHc);
+}
+
+TEST(RunConfigTest, VariantsHaveThePapersProperties) {
+  EXPECT_TRUE(variant_uses_relevance(Variant::kRuda));
+  EXPECT_FALSE(variant_has_fitness(Variant::kRuda));
+  EXPECT_TRUE(variant_has_fitness(Variant::kAurora));
+  EXPECT_FALSE(variant_uses_relevance(Variant::kAurora));
+  EXPECT_TRUE(variant_uses_relevance(Variant::kRmes));
+  EXPECT_FALSE(variant_learns(Variant::kRmes));
+  EXPECT_TRUE(variant_has_fitness(Variant::kMes));
+  EXPECT_TRUE(variant_has_fitness(Variant::kHc));
+  EXPECT_FALSE(variant_learns(Variant::kHc));
+}
+
+}  // namespace
+}  // namespace ruda
