@@ -9,6 +9,7 @@
 #include "engine/controller.h"
 #include "engine/orientation.h"
 #include "engine/random_genomes.h"
+#include "engine/util/elapsed.h"
 #include "engine/util/quantiles.h"
 
 namespace ruda {
@@ -29,7 +30,7 @@ TimedResults evaluate_at(const mjModel* base, double dt, const std::vector<Genom
   BatchEvaluator evaluator(m.get(), threads);
   auto t0 = std::chrono::steady_clock::now();
   TimedResults out{evaluator.evaluate(genomes), 0};
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_s = seconds_since(t0);
   return out;
 }
 

@@ -20,6 +20,7 @@
 #include "engine/mpi/mpi_session.h"
 #include "engine/random_genomes.h"
 #include "engine/util/child_process.h"
+#include "engine/util/elapsed.h"
 #include "engine/util/progress.h"
 #include "engine/util/quantiles.h"
 
@@ -29,10 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kBatch = 128;  // a run's batch (RunConfig::batch_size)
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 struct Configuration {
   std::string label, simulating;

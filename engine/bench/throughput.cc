@@ -16,16 +16,13 @@
 #include "engine/random_genomes.h"
 #include "engine/servo_step.h"
 #include "engine/util/child_process.h"
+#include "engine/util/elapsed.h"
 #include "engine/util/quantiles.h"
 
 namespace ruda {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 struct BareRound {
   double steps_per_s;

@@ -7,15 +7,12 @@
 #include "engine/mpi/mpi_channel.h"
 #include "engine/mpi/mpi_messages.h"
 #include "engine/mpi/mpi_session.h"
+#include "engine/util/elapsed.h"
 
 namespace ruda {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::string rank_name(int rank, const std::string& host) {
   return "MPI rank " + std::to_string(rank) + (host.empty() ? "" : " on " + host);

@@ -7,6 +7,7 @@
 #include "engine/batch_evaluator.h"
 #include "engine/dart/dart_evaluator.h"
 #include "engine/mujoco_model.h"
+#include "engine/util/elapsed.h"
 
 namespace ruda {
 namespace {
@@ -18,7 +19,7 @@ std::vector<EvaluationResult> timed(Evaluator& e, const std::vector<Genome>& gen
                                     double* steps_per_s, double* evals_per_s) {
   const auto t0 = Clock::now();
   std::vector<EvaluationResult> results = e.evaluate(genomes);
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double wall = seconds_since(t0);
   double steps = 0;
   for (const auto& r : results) steps += r.steps;
   *steps_per_s = wall > 0 ? steps / wall : 0;

@@ -10,6 +10,7 @@
 #include "engine/render/follow_camera.h"
 #include "engine/render/offscreen_renderer.h"
 #include "engine/replay.h"
+#include "engine/util/elapsed.h"
 #include "engine/util/quantiles.h"
 #include "tasks/render/elite_render.h"
 
@@ -17,10 +18,6 @@ namespace ruda {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 }  // namespace
 
