@@ -17,11 +17,13 @@ namespace {
 
 constexpr double kOrientationThreshold = 0.005 * std::numbers::pi;
 
-// the number of steps of length dt in period, or 0 when dt does not divide it
+// the number of steps of length dt in period, or 0 when dt does not divide it (or the count
+// does not fit an int: a zero or tiny timestep gives inf or 1e300 steps)
 int steps_in(double period, double dt) {
   double n = period / dt;
   double rounded = std::round(n);
-  if (rounded < 1 || std::abs(n - rounded) > 1e-6 * rounded) return 0;
+  if (!std::isfinite(rounded) || rounded < 1 || rounded > 1e9) return 0;
+  if (std::abs(n - rounded) > 1e-6 * rounded) return 0;
   return static_cast<int>(rounded);
 }
 
@@ -106,6 +108,10 @@ class MujocoSimulator final : public EpisodeSimulator {
 EpisodePlan make_episode_plan(const mjModel* m, double timestep) {
   EpisodePlan plan;
   plan.timestep = timestep > 0 ? timestep : m->opt.timestep;
+  if (!std::isfinite(plan.timestep) || plan.timestep <= 0) {
+    throw MujocoError("timestep " + std::to_string(plan.timestep) +
+                      " s is not a positive number (<option timestep>)");
+  }
   plan.total_steps = steps_in(kEpisodeSeconds, plan.timestep);
   plan.control_every = steps_in(1.0 / kControlHz, plan.timestep);
   plan.record_every = steps_in(1.0 / kRecordHz, plan.timestep);

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <regex>
 
 #include "engine/episode.h"
@@ -75,6 +77,24 @@ TEST(MujocoModelTest, ModelWithoutALegIsAnErrorNamingIt) {
 TEST(MujocoModelTest, TimestepThatDoesNotDivideTheControlPeriodIsAnError) {
   ModelPtr m(mj_copyModel(nullptr, testing::hexapod_model()));
   m->opt.timestep = 0.003;
+  EXPECT_NE(testing::error_message<MujocoError>([&] {
+              make_episode_plan(m.get());
+            }).find("does not divide"),
+            std::string::npos);
+}
+
+// the fuzzer's find: timestep="0" made the step count inf and its conversion to int undefined
+TEST(MujocoModelTest, ZeroTinyOrNonFiniteTimestepIsAnErrorNotAnOverflow) {
+  ModelPtr m(mj_copyModel(nullptr, testing::hexapod_model()));
+  for (double dt : {0.0, -0.002, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    m->opt.timestep = dt;
+    EXPECT_NE(testing::error_message<MujocoError>([&] {
+                make_episode_plan(m.get());
+              }).find("is not a positive number"),
+              std::string::npos)
+        << dt;
+  }
+  m->opt.timestep = 1e-300;  // 3e300 steps: divides, but no int holds the count
   EXPECT_NE(testing::error_message<MujocoError>([&] {
               make_episode_plan(m.get());
             }).find("does not divide"),
