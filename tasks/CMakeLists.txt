@@ -22,7 +22,7 @@ add_library(ruda_run STATIC
   run/run_records.cc
   run/sweep.cc
 )
-target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_nn ruda_mpi ruda_bench)
+target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_nn ruda_mpi ruda_dart_client ruda_bench)
 
 add_library(ruda_analysis STATIC
   analysis/analysis.cc

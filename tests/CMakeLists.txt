@@ -236,9 +236,18 @@ if(RUDA_DART_BUILT)
   ruda_cli_test(cli.compare_unknown_detector 1 "ruda: error: unknown collision detector 'havok'"
                 ${RUDA_BIN} compare --random 2 --collision havok
                 --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
+  # the QD loop on DART: every variant, and a SIGKILL followed by --resume
+  add_test(NAME cli.run_dart_every_variant
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/dart_run_test.sh ${RUDA_BIN})
+  add_test(NAME cli.run_dart_killed_and_resumed
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN} dart)
+  set_tests_properties(cli.run_dart_every_variant cli.run_dart_killed_and_resumed
+                       PROPERTIES TIMEOUT 1800 ENVIRONMENT "${DART_MODULE_ENVIRONMENT}")
 else()
   ruda_cli_test(cli.compare_not_built 1 "ruda: error: .*built without the DART backend .*-DRUDA_DART=ON"
                 ${RUDA_BIN} compare --random 2 --out ${CMAKE_CURRENT_BINARY_DIR}/compare-no-dart)
+  ruda_cli_test(cli.run_dart_not_built 1 "ruda: error: .*built without the DART backend .*-DRUDA_DART=ON"
+                ${RUDA_BIN} run --engine dart --iterations 1 --out ${CMAKE_CURRENT_BINARY_DIR}/run-no-dart)
 endif()
 if(NOT RUDA_MPI_BUILT)
   ruda_cli_test(cli.bench_mpi_not_built 1 "ruda: error: bench --mpi: this ruda was built without MPI .*-DRUDA_MPI=ON"

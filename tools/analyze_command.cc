@@ -122,6 +122,8 @@ CommandAction add_sweep_command(CLI::App& app) {
                   "time, each over every rank")
       ->capture_default_str();
   sub->add_option("--config", o->config, "a run configuration applied to every run");
+  sub->add_option("--engine", o->engine, "simulator of every run: mujoco or dart")
+      ->check(CLI::IsMember({"mujoco", "dart"}));
   sub->add_option("--out", o->out, "sweep folder: runs/ and analysis/ (default results/sweep)");
   add_mpi_timeout_option(sub);
   return [o] { return run_sweep(*o); };

@@ -23,10 +23,11 @@ std::atomic<bool> g_stop{false};
 extern "C" void request_stop(int) { g_stop.store(true); }
 
 struct RunOptions {
-  std::string task, variant, out, config_file, resume, model;
+  std::string task, variant, out, config_file, resume, model, engine;
   int iterations = 0, threads = 0;
   std::uint64_t seed = 0;
-  CLI::Option *task_opt, *variant_opt, *iterations_opt, *seed_opt, *threads_opt, *model_opt;
+  CLI::Option *task_opt, *variant_opt, *iterations_opt, *seed_opt, *threads_opt, *model_opt,
+      *engine_opt;
 };
 
 // a progress line on a terminal; a plain line every 30 s in a log
@@ -117,6 +118,7 @@ RunConfig new_run_config(const RunOptions& o) {
   if (*o.iterations_opt) config.iterations = o.iterations;
   if (*o.seed_opt) config.seed = o.seed;
   if (*o.model_opt) config.model = o.model;
+  if (*o.engine_opt) config.engine = o.engine;
   if (config.model.empty()) config.model = default_model_path();
   config.validate();
   return config;
@@ -199,6 +201,9 @@ CommandAction add_run_command(CLI::App& app) {
   o->threads_opt = sub->add_option("--threads", o->threads, "simulation threads (0: one per core)")
                        ->check(CLI::Range(0, 1024));
   o->model_opt = sub->add_option("--model", o->model, "MJCF model (default models/hexapod.xml)");
+  o->engine_opt = sub->add_option("--engine", o->engine,
+                                  "simulator: mujoco (default) or dart (the paper's; slower)")
+                      ->check(CLI::IsMember({"mujoco", "dart"}));
   add_mpi_timeout_option(sub);
   sub->add_option("--out", o->out,
                   "run folder (default results/TASK-VARIANT-sSEED-DATE); must be new or empty");
@@ -208,7 +213,7 @@ CommandAction add_run_command(CLI::App& app) {
   auto* resume = sub->add_option("--resume", o->resume,
                                  "continue the run in this folder from its last checkpoint");
   for (CLI::Option* opt :
-       {o->task_opt, o->variant_opt, o->iterations_opt, o->seed_opt, o->model_opt}) {
+       {o->task_opt, o->variant_opt, o->iterations_opt, o->seed_opt, o->model_opt, o->engine_opt}) {
     resume->excludes(opt);
   }
   resume->excludes(sub->get_option("--out"));

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/controller.h"
+#include "engine/dart/dart_evaluator.h"
 #include "engine/mpi/make_evaluator.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/random_genomes.h"
@@ -47,6 +48,18 @@ nlohmann::json number_or_null(double x) {
   return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
 }
 
+// MuJoCo: local threads or MPI workers (make_evaluator.h); DART: local threads only, since the
+// workers' evaluator is MuJoCo's
+std::unique_ptr<Evaluator> make_run_evaluator(const RunConfig& c, const mjModel* m) {
+  if (!c.on_dart()) return make_evaluator(m, c.model, c.threads);
+  if (mpi_has_workers()) {
+    throw std::runtime_error(
+        "engine 'dart' runs on one process's threads (MPI workers simulate with MuJoCo): start it "
+        "without mpirun");
+  }
+  return std::make_unique<DartEvaluator>(m, make_dart_model(m, {0, c.dart_collision}), c.threads);
+}
+
 }  // namespace
 
 Experiment::Experiment(RunConfig config, std::string dir)
@@ -58,7 +71,7 @@ Experiment::Experiment(RunConfig config, std::string dir)
   config_.validate();
   if (config_.model.empty()) config_.model = default_model_path();
   model_ = load_model(config_.model);
-  evaluator_ = make_evaluator(model_.get(), config_.model, config_.threads);
+  evaluator_ = make_run_evaluator(config_, model_.get());
 
   // the task's fitness for the variants that have one; the hand-coded descriptor for HC
   FitnessFunction fitness = variant_has_fitness(variant_) ? qd_task_.fitness : FitnessFunction{};
@@ -229,6 +242,7 @@ void Experiment::finish() {
       {"task", config_.task},
       {"variant", config_.variant},
       {"seed", config_.seed},
+      {"engine", config_.engine},
       {"iterations", loop_->next_iteration()},
       {"task_score", number_or_null(task_score_)},
       {"container_score", number_or_null(container_score_)},

@@ -99,6 +99,19 @@ Field boolean(const char* name, bool RunConfig::*member) {
           [=](const RunConfig& c) { return json(c.*member); }};
 }
 
+void check_engine(const std::string& s) {
+  if (s != "mujoco" && s != "dart") {
+    throw std::invalid_argument("unknown engine '" + s + "' (mujoco or dart)");
+  }
+}
+
+void check_dart_collision(const std::string& s) {
+  if (s != "ode" && s != "bullet" && s != "fcl" && s != "dart") {
+    throw std::invalid_argument("unknown collision detector '" + s +
+                                "' (ode, bullet, fcl or dart)");
+  }
+}
+
 const std::vector<Field>& fields() {
   constexpr long long kBig = 1'000'000'000;
   static const std::vector<Field> f = {
@@ -108,6 +121,9 @@ const std::vector<Field>& fields() {
       unsigned_integer("seed", &RunConfig::seed),
       integer("threads", &RunConfig::threads, 0, 1024),
       text("model", &RunConfig::model),
+      text("engine", &RunConfig::engine, [](const std::string& s) { check_engine(s); }),
+      text("dart_collision", &RunConfig::dart_collision,
+           [](const std::string& s) { check_dart_collision(s); }),
       integer("batch_size", &RunConfig::batch_size, 1, 1'000'000),
       integer("initial_batches", &RunConfig::initial_batches, 1, 1000),
       integer("target_size", &RunConfig::target_size, 0, 10'000'000),
@@ -179,7 +195,14 @@ void RunConfig::apply_json(const json& j, const std::string& source) {
   }
 }
 
-void RunConfig::validate() const { RunConfig(*this).apply_json(to_json(), "configuration"); }
+void RunConfig::validate() const {
+  RunConfig(*this).apply_json(to_json(), "configuration");
+  if (on_dart() && navigation_resimulate) {
+    throw std::invalid_argument(
+        "configuration: 'navigation_resimulate' re-simulates with MuJoCo; it cannot check a DART "
+        "run");
+  }
+}
 
 json RunConfig::to_json() const {
   json j = json::object();

@@ -27,6 +27,10 @@ struct RunConfig {
   std::uint64_t seed = 0;
   int threads = 0;    // 0: one per core; does not change results
   std::string model;  // MJCF path; empty: the default hexapod
+  // the simulator: "mujoco", or "dart" (the paper's, engine/dart/dart_backend.h: about 3x
+  // slower, local threads only) with its collision detector (ode, bullet, fcl or dart)
+  std::string engine = "mujoco";
+  std::string dart_collision = "ode";
 
   int batch_size = 128;
   int initial_batches = 2;
@@ -70,6 +74,7 @@ struct RunConfig {
 
   TaskKind task_kind() const { return parse_task(task); }
   Variant variant_kind() const { return parse_variant(variant); }
+  bool on_dart() const { return engine == "dart"; }
   std::size_t resolved_target() const;
   LoopConfig loop_config() const;
 };

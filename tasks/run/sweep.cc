@@ -22,6 +22,9 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
     RunConfig c;
     read_config_file(o.config, c);
   }
+  if (!o.engine.empty() && o.engine != "mujoco" && o.engine != "dart") {
+    throw std::invalid_argument("unknown engine '" + o.engine + "' (mujoco or dart)");
+  }
   if (o.iterations < 1 || o.jobs < 1) {
     throw std::invalid_argument("--iterations and --jobs must be at least 1");
   }
@@ -49,6 +52,7 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
                       {"--task", t, "--variant", v, "--seed", std::to_string(seed), "--iterations",
                        std::to_string(o.iterations), "--threads", threads});
           if (!o.config.empty()) args.insert(args.end(), {"--config", o.config});
+          if (!o.engine.empty()) args.insert(args.end(), {"--engine", o.engine});
           args.insert(args.end(), {"--out", dir});
         }
         plan.jobs.push_back({args, (out / "logs" / (name + ".log")).string()});

@@ -15,6 +15,7 @@ struct SweepOptions {
   std::vector<std::uint64_t> seeds = {1, 2, 3};
   int iterations = 100, jobs = 1;
   std::string out, config;  // out: default results/sweep; config: applied to every run
+  std::string engine;       // mujoco or dart; empty: the config's (mujoco by default)
 };
 
 // one `ruda run` still to do: its arguments (the binary first) and its log file

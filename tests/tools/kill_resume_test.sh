@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # Kills `ruda run` with SIGKILL after its first checkpoint, resumes it, and checks that the final
-# archive and scores are byte-identical to an uninterrupted run's.
+# archive and scores are byte-identical to an uninterrupted run's: kill_resume_test.sh RUDA
+# [ENGINE] (mujoco by default; dart runs 20 iterations, since it simulates ~3x slower).
 set -euo pipefail
 ruda=$1
+engine=${2:-mujoco}
+iterations=40
+[ "$engine" = dart ] && iterations=20
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cat > "$work/config.json" <<'JSON'
-{"task": "forward", "variant": "ruda", "iterations": 40, "batch_size": 16, "target_size": 60,
- "encoder_max_epochs": 2, "encoder_first_gap": 3, "task_period": 5, "refill_period": 4,
- "checkpoint_iterations": 3, "seed": 3, "threads": 2}
+cat > "$work/config.json" <<JSON
+{"task": "forward", "variant": "ruda", "iterations": $iterations, "batch_size": 16,
+ "target_size": 60, "encoder_max_epochs": 2, "encoder_first_gap": 3, "task_period": 5,
+ "refill_period": 4, "checkpoint_iterations": 3, "seed": 3, "threads": 2, "engine": "$engine"}
 JSON
 
 "$ruda" run --config "$work/config.json" --out "$work/whole" > /dev/null 2>&1
@@ -39,6 +43,9 @@ for key in task_score container_score archive_size evaluations threshold; do
   b=$(grep "\"$key\"" "$work/killed/summary.json")
   [ "$a" = "$b" ] || { echo "summary differs on $key: $a vs $b"; exit 1; }
 done
+grep -q "\"engine\": \"$engine\"" "$work/killed/summary.json" ||
+  { echo "summary.json does not say engine $engine"; exit 1; }
 rows=$(wc -l < "$work/killed/progress.csv")
-[ "$rows" -eq 41 ] || { echo "progress.csv has $rows lines, expected 41"; exit 1; }
-echo "killed with $rows_before progress lines written; resumed on 1 thread; identical results"
+[ "$rows" -eq $((iterations + 1)) ] ||
+  { echo "progress.csv has $rows lines, expected $((iterations + 1))"; exit 1; }
+echo "$engine: killed with $rows_before progress lines written; resumed on 1 thread; identical results"

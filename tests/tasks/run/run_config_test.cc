@@ -53,6 +53,29 @@ TEST(RunConfigTest, ErrorsNameTheKey) {
   EXPECT_EQ(error_of(R"([1, 2])"), "c.json: expected a JSON object");
 }
 
+TEST(RunConfigTest, EngineIsMujocoOrDart) {
+  RunConfig c;
+  EXPECT_EQ(c.engine, "mujoco");  // older run folders, without the key, were MuJoCo's
+  EXPECT_FALSE(c.on_dart());
+  c.apply_json(nlohmann::json::parse(R"({"engine": "dart", "dart_collision": "bullet"})"), "x");
+  EXPECT_TRUE(c.on_dart());
+  EXPECT_EQ(c.to_json()["engine"], "dart");
+  EXPECT_EQ(error_of(R"({"engine": "bullet"})"),
+            "c.json: 'engine': unknown engine 'bullet' (mujoco or dart)");
+  EXPECT_EQ(error_of(R"({"dart_collision": "havok"})"),
+            "c.json: 'dart_collision': unknown collision detector 'havok' (ode, bullet, fcl or "
+            "dart)");
+  // navigation's re-simulation check is MuJoCo's: refused on DART rather than run on the wrong
+  // engine
+  c.navigation_resimulate = true;
+  try {
+    c.validate();
+    ADD_FAILURE() << "validate accepted navigation_resimulate on DART";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("re-simulates with MuJoCo"), std::string::npos);
+  }
+}
+
 TEST(RunConfigTest, JsonRoundTripsEveryField) {
   RunConfig c;
   c.task = "halfroll";
