@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/episode.h"
+#include "engine/episode_simulator.h"
 #include "engine/evaluation.h"
 
 namespace ruda {
@@ -29,5 +30,10 @@ struct Replay {
 // stopped. safe from many threads at once, each with its own d
 Replay replay_genome(const mjModel* m, const EpisodePlan& plan, mjData* d,
                      std::span<const double> genome, double seconds);
+
+// the same on any engine (episode_simulator.h: DART's states in MuJoCo's layout, so the
+// renderer draws them as it draws MuJoCo's); plan.timestep must be the engine's
+Replay replay_genome(EpisodeSimulator& sim, const EpisodePlan& plan, std::span<const double> genome,
+                     double seconds);
 
 }  // namespace ruda

@@ -42,5 +42,6 @@ add_library(ruda_compare STATIC
 target_link_libraries(ruda_compare PUBLIC ruda_hexapod ruda_analysis ruda_dart_client ruda_bench)
 
 # elites to video: the rendering library is linked only by what renders
-add_library(ruda_tasks_render STATIC render/elite_render.cc render/render_benchmark.cc)
+add_library(ruda_tasks_render STATIC render/elite_render.cc render/render_benchmark.cc
+                                     render/side_by_side.cc)
 target_link_libraries(ruda_tasks_render PUBLIC ruda_run ruda_render ruda_bench)

@@ -6,8 +6,10 @@
 #include "engine/genome_file.h"
 #include "engine/mujoco_model.h"
 #include "engine/random_genomes.h"
+#include "engine/util/build_info.h"
 #include "engine/util/progress.h"
 #include "tasks/compare/compare_report.h"
+#include "tasks/render/side_by_side.h"
 #include "tasks/run/elite_selection.h"
 #include "tasks/run/run_config.h"
 #include "tasks/run/run_folder.h"
@@ -22,6 +24,7 @@ struct CompareCommandOptions {
   int random = 0;
   std::string genome_file, run, select = "top:20", out, model;
   std::uint64_t seed = 1;
+  int videos = 0;  // side-by-side clips of the first controllers
   CompareOptions compare;
   CLI::Option *random_opt = nullptr, *model_opt = nullptr;
 };
@@ -34,6 +37,12 @@ int run_compare(CompareCommandOptions& o) {
     throw std::invalid_argument("--model is not for --run: a run is compared on its own model");
   }
   if (o.random < 1) throw std::invalid_argument("--random must be at least 1");
+  if (o.videos < 0) throw std::invalid_argument("--video must not be negative");
+  if (o.videos > 0 && !build_info().render) {
+    throw std::runtime_error(
+        "--video: this ruda was built without rendering (install libosmesa6-dev and "
+        "liblodepng-dev and configure with -DRUDA_RENDER=ON)");
+  }
   const std::string dir = o.out.empty() ? timestamped_folder("compare") : o.out;
   if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {
     throw std::runtime_error(dir + " exists and is not empty: choose another --out");
@@ -60,6 +69,11 @@ int run_compare(CompareCommandOptions& o) {
     source = std::to_string(o.random) + " random controllers, seed " + std::to_string(o.seed);
   }
   ModelPtr model = load_model(model_path);
+  if (static_cast<std::size_t>(o.videos) > genomes.size()) {
+    throw std::invalid_argument("--video " + std::to_string(o.videos) +
+                                " asks for more clips than the " + std::to_string(genomes.size()) +
+                                " controllers compared");
+  }
 
   // run both engines at every timestep
   CompareReport report;
@@ -72,10 +86,30 @@ int run_compare(CompareCommandOptions& o) {
   }
   fs::create_directories(dir);
   write_compare_outputs(dir, report);
+  std::vector<std::string> clips;
+  if (o.videos > 0) {
+    std::vector<RenderItem> items;
+    for (int k = 0; k < o.videos; ++k) {
+      RenderItem item;
+      item.genome = genomes[k];
+      item.name = "side-by-side-" + std::to_string(k);
+      item.label = "controller " + std::to_string(k);
+      items.push_back(std::move(item));
+    }
+    RenderSettings settings;
+    settings.width = 960;
+    settings.height = 360;
+    settings.threads = o.compare.threads;
+    settings.dart_collision = o.compare.collision;
+    Progress progress("videos", static_cast<double>(o.videos) * settings.frames(), "frames");
+    clips = render_side_by_side(model.get(), items, settings, (fs::path(dir) / "videos").string(),
+                                [&](int done, int) { progress.update(done); });
+  }
 
   // summary
   std::cout << compare_summary(report) << "\nresults in " << dir
             << " (compare.json, compare.md, *.csv, *.png)\n";
+  for (const auto& c : clips) std::cout << "video: " << c << "\n";
   return 0;
 }
 
@@ -98,6 +132,10 @@ CommandAction add_compare_command(CLI::App& app) {
                   "DART collision detector: ode (default), bullet, fcl, dart")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
+      ->capture_default_str();
+  sub->add_option("--video", o->videos,
+                  "side-by-side clips (MuJoCo left, DART right) of the first K controllers, in "
+                  "OUT/videos/")
       ->capture_default_str();
   sub->add_option("--out", o->out, "output folder (default results/compare-DATE)");
   add_threads_option(sub, o->compare.threads);

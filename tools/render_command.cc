@@ -16,7 +16,7 @@ struct RenderOptions {
   std::uint64_t seed = 0;
   bool no_trace = false;
   RenderSettings settings;
-  CLI::Option* model_opt = nullptr;
+  CLI::Option *model_opt = nullptr, *engine_opt = nullptr;
 };
 
 int run_render(RenderOptions& o) {
@@ -38,7 +38,16 @@ int run_render(RenderOptions& o) {
   std::vector<RenderItem> items;
   std::string model_path = o.model;
   if (!o.run.empty()) {
-    items = render_items_from_run(o.run, parse_elite_selection(o.select), o.seed, &model_path);
+    RunConfig config;
+    items = render_items_from_run(o.run, parse_elite_selection(o.select), o.seed, &config);
+    model_path = config.model;
+    // a run replays on the engine that made it
+    if (o.engine_opt->count() && o.settings.engine != config.engine) {
+      throw std::invalid_argument("--engine is for --genome: " + o.run + " was run on " +
+                                  config.engine + " and replays there");
+    }
+    o.settings.engine = config.engine;
+    o.settings.dart_collision = config.dart_collision;
     if (o.out.empty()) o.out = (std::filesystem::path(o.run) / "videos").string();
   } else {
     items = render_items_from_genomes(o.genome_file, read_genome_file(o.genome_file));
@@ -87,6 +96,11 @@ CommandAction add_render_command(CLI::App& app) {
                   "draft (no shadows), standard (shadows) or high (shadows, reflection, 4x "
                   "anti-aliasing; about 3x slower)")
       ->capture_default_str();
+  o->engine_opt = sub->add_option("--engine", o->settings.engine,
+                                  "engine to replay --genome on: mujoco or dart (a run "
+                                  "replays on its own)")
+                      ->check(CLI::IsMember({"mujoco", "dart"}))
+                      ->capture_default_str();
   sub->add_flag("--montage", o->settings.montage, "one video with the behaviours in turn");
   sub->add_flag("--no-trace", o->no_trace, "do not draw the torso's path on the floor");
   sub->add_option("--seed", o->seed, "seed of --select random:K")->capture_default_str();

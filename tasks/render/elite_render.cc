@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "engine/dart/dart_backend.h"
 #include "engine/episode.h"
 #include "engine/render/follow_camera.h"
 #include "engine/render/image.h"
@@ -59,34 +60,6 @@ std::string joined(const std::vector<std::pair<std::string, std::string>>& lines
 
 using Trace = std::vector<std::array<double, 3>>;
 
-// replays every item on every core; each must reproduce its stored result before any file is
-// written
-std::vector<Replay> replay_items(const mjModel* m, const EpisodePlan& plan,
-                                 const std::vector<RenderItem>& items, const RenderSettings& s) {
-  const int n = static_cast<int>(items.size());
-  const int threads = std::min(n, s.threads > 0 ? s.threads : omp_get_max_threads());
-  std::vector<DataPtr> data;
-  for (int t = 0; t < threads; ++t) data.push_back(make_data(m));
-  std::vector<Replay> replays(n);
-#pragma omp parallel for num_threads(threads) schedule(dynamic)
-  for (int i = 0; i < n; ++i) {
-    replays[i] =
-        replay_genome(m, plan, data[omp_get_thread_num()].get(), items[i].genome, s.seconds);
-  }
-  for (int i = 0; i < n; ++i) {
-    const EvaluationResult& r = replays[i].result;
-    if (!r.valid())
-      throw std::runtime_error(items[i].name + ": the replay is invalid: " + r.reason);
-    if (items[i].stored_final_pose && !same_pose(r.final_pose, *items[i].stored_final_pose)) {
-      throw std::runtime_error(
-          items[i].name + ": the replay does not reproduce the stored result (final pose " +
-          pose_text(r.final_pose) + " vs stored " + pose_text(*items[i].stored_final_pose) +
-          "): was the model, MuJoCo or the build changed since the run?");
-    }
-  }
-  return replays;
-}
-
 // one item's frames into video, the camera following the torso, trace collecting its path
 // (when drawn) and on_frame called after each
 template <typename OnFrame>
@@ -128,6 +101,45 @@ RgbImage poster_tile(OffscreenRenderer& renderer, const RenderItem& item, const 
 
 }  // namespace
 
+std::vector<Replay> replay_render_items(const mjModel* m, const std::vector<RenderItem>& items,
+                                        const RenderSettings& s) {
+  const int n = static_cast<int>(items.size());
+  const int threads = std::max(1, std::min(n, s.threads > 0 ? s.threads : omp_get_max_threads()));
+  const EpisodePlan plan = make_episode_plan(m);
+  std::vector<Replay> replays(n);
+  if (s.engine == "dart") {
+    // DART's set-up is not thread-safe: every simulator is built before the parallel section
+    const auto model = make_dart_model(m, {0, s.dart_collision});
+    std::vector<std::unique_ptr<EpisodeSimulator>> sims;
+    for (int t = 0; t < threads; ++t) sims.push_back(model->make_simulator());
+#pragma omp parallel for num_threads(threads) schedule(dynamic)
+    for (int i = 0; i < n; ++i) {
+      replays[i] = replay_genome(*sims[omp_get_thread_num()], plan, items[i].genome, s.seconds);
+    }
+  } else {
+    std::vector<DataPtr> data;
+    for (int t = 0; t < threads; ++t) data.push_back(make_data(m));
+#pragma omp parallel for num_threads(threads) schedule(dynamic)
+    for (int i = 0; i < n; ++i) {
+      replays[i] =
+          replay_genome(m, plan, data[omp_get_thread_num()].get(), items[i].genome, s.seconds);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const EvaluationResult& r = replays[i].result;
+    if (!r.valid())
+      throw std::runtime_error(items[i].name + ": the replay is invalid: " + r.reason);
+    if (items[i].stored_final_pose && !same_pose(r.final_pose, *items[i].stored_final_pose)) {
+      throw std::runtime_error(items[i].name + ": the replay on " + s.engine +
+                               " does not reproduce the stored result (final pose " +
+                               pose_text(r.final_pose) + " vs stored " +
+                               pose_text(*items[i].stored_final_pose) +
+                               "): was the model, the engine or the build changed since the run?");
+    }
+  }
+  return replays;
+}
+
 void RenderSettings::validate() const {
   auto size_ok = [](int s) { return s >= 16 && s <= kMaxRenderSize && s % 2 == 0; };
   if (!size_ok(width) || !size_ok(height)) {
@@ -143,6 +155,9 @@ void RenderSettings::validate() const {
                                 format_fixed(seconds, 3) + ")");
   }
   if (threads < 0) throw std::invalid_argument("--threads must not be negative");
+  if (engine != "mujoco" && engine != "dart") {
+    throw std::invalid_argument("unknown engine '" + engine + "' (mujoco or dart)");
+  }
 }
 
 int RenderSettings::frames() const {
@@ -183,7 +198,7 @@ RenderOutputs plan_render_outputs(const std::string& out, const std::vector<Rend
 
 std::vector<RenderItem> render_items_from_run(const std::string& dir,
                                               const EliteSelection& selection, std::uint64_t seed,
-                                              std::string* model_path) {
+                                              RunConfig* run_config) {
   const fs::path config_path = fs::path(dir) / "config.json";
   if (!fs::exists(config_path)) {
     throw std::runtime_error(dir + " is not a run folder (no config.json)");
@@ -192,7 +207,8 @@ std::vector<RenderItem> render_items_from_run(const std::string& dir,
   read_config_file(config_path.string(), config);
   const TaskKind task = config.task_kind();
   const ArchiveRecords archive = read_archive_folder(dir);
-  if (model_path) *model_path = config.model.empty() ? default_model_path() : config.model;
+  if (config.model.empty()) config.model = default_model_path();
+  if (run_config) *run_config = config;
 
   const std::string run = fs::path(dir).lexically_normal().filename().empty()
                               ? fs::path(dir).lexically_normal().parent_path().filename().string()
@@ -209,7 +225,7 @@ std::vector<RenderItem> render_items_from_run(const std::string& dir,
     item.name = "elite-" + std::to_string(row);
     item.label =
         "elite " + std::to_string(row) + "   " + task_name(task) + " " + format_fixed(score, 2);
-    item.lines = {{"run", run + "  (" + config.variant + ")"},
+    item.lines = {{"run", run + "  (" + config.variant + (config.on_dart() ? ", DART" : "") + ")"},
                   {"elite", std::to_string(row) + "  (id " + std::to_string(e.id) + ")"},
                   {std::string(task_name(task)) + " score", format_fixed(score, 3)},
                   {"fitness", std::isnan(e.fitness) ? "none" : format_fixed(e.fitness, 3)},
@@ -248,7 +264,7 @@ RenderOutputs render_elites(const mjModel* m, const std::vector<RenderItem>& ite
     throw std::invalid_argument("the planned outputs do not match the items (plan_render_outputs)");
   }
   const EpisodePlan plan = make_episode_plan(m);
-  const std::vector<Replay> replays = replay_items(m, plan, items, s);
+  const std::vector<Replay> replays = replay_render_items(m, items, s);
 
   // render on this thread, one GL context; ffmpeg encodes alongside in its own process
   OffscreenRenderer renderer(m, s.width, s.height, s.quality);

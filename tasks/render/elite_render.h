@@ -14,7 +14,9 @@
 #include "engine/evaluation.h"
 #include "engine/mujoco_model.h"
 #include "engine/render/offscreen_renderer.h"
+#include "engine/replay.h"
 #include "tasks/run/elite_selection.h"
+#include "tasks/run/run_config.h"
 
 namespace ruda {
 
@@ -27,6 +29,8 @@ struct RenderSettings {
   bool trace = true;              // the torso's path drawn on the floor
   bool montage = false;           // one video with every behaviour in turn
   int threads = 0;                // replay threads; 0: every core
+  std::string engine = "mujoco";  // the engine the replays run on: mujoco or dart (a run's own)
+  std::string dart_collision = "ode";
 
   // throws std::invalid_argument naming the option that is out of range
   void validate() const;
@@ -57,15 +61,21 @@ RenderOutputs plan_render_outputs(const std::string& out, const std::vector<Rend
                                   bool montage);
 
 // the elites `selection` names in the run folder dir (its config.json and archive/), with
-// captions; throws std::runtime_error / std::invalid_argument for a folder without an archive
-// or a bad selection
+// captions; *config is the run's (its model resolved: what to replay with, on which engine).
+// throws std::runtime_error / std::invalid_argument for a folder without an archive or a bad
+// selection
 std::vector<RenderItem> render_items_from_run(const std::string& dir,
                                               const EliteSelection& selection, std::uint64_t seed,
-                                              std::string* model_path);
+                                              RunConfig* config);
 
 // the genomes of a genome file (engine/genome_file.h), named after the file
 std::vector<RenderItem> render_items_from_genomes(const std::string& path,
                                                   const std::vector<Genome>& genomes);
+
+// replays every item on settings.engine, on every core; each must reproduce its stored result
+// bit for bit (throws std::runtime_error naming the first that does not)
+std::vector<Replay> replay_render_items(const mjModel* m, const std::vector<RenderItem>& items,
+                                        const RenderSettings& settings);
 
 // replays, checks and renders every item into the planned outputs. progress(frames done,
 // frames in all) is called from this thread. throws std::runtime_error when a replay does not

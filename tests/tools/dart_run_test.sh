@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Every variant's QD loop on the DART backend: `ruda run --engine dart` finishes, config.json and
-# summary.json name the engine, and one seed gives the same archive on 1 and 2 threads.
+# summary.json name the engine, and one seed gives the same archive on 1 and 2 threads. With
+# rendering built (RENDER = ON): `ruda render` replays a DART run's elites on DART, bit for bit,
+# and `ruda compare --video 2` writes two side-by-side clips. dart_run_test.sh RUDA [RENDER]
 set -euo pipefail
 ruda=$1
+render=${2:-OFF}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 echo '{"batch_size": 8, "target_size": 30, "task_period": 2, "encoder_max_epochs": 2}' \
@@ -31,5 +34,29 @@ done
 if cmp -s "$work/forward-ruda/archive/final_pose.npy" "$work/mujoco/archive/final_pose.npy"; then
   echo "the DART run's final poses equal MuJoCo's: the engine was not used"
   exit 1
+fi
+if [ "$render" = ON ] || [ "$render" = TRUE ] || [ "$render" = 1 ]; then
+  # the stored final poses are DART's: replayed on DART they match, on MuJoCo they do not
+  "$ruda" render --run "$work/forward-ruda" --select top:2 --seconds 0.5 --fps 10 --width 320 \
+    --height 240 --out "$work/videos" > "$work/render.log" 2>&1 || { cat "$work/render.log"; exit 1; }
+  [ "$(ls "$work/videos"/elite-*.mp4 | wc -l)" -eq 2 ] || { echo "not two videos"; exit 1; }
+  cp -r "$work/forward-ruda" "$work/as-mujoco"
+  sed -i 's/"engine": "dart"/"engine": "mujoco"/' "$work/as-mujoco/config.json"
+  if "$ruda" render --run "$work/as-mujoco" --select top:1 --seconds 0.5 --out "$work/wrong" \
+      > "$work/wrong.log" 2>&1; then
+    echo "a DART run's elite replayed on MuJoCo matched its stored pose"; exit 1
+  fi
+  grep -q "the replay on mujoco does not reproduce the stored result" "$work/wrong.log" ||
+    { cat "$work/wrong.log"; exit 1; }
+  # MuJoCo left, DART right, one clip per controller
+  "$ruda" compare --random 3 --video 2 --threads 2 --out "$work/compare" > "$work/compare.log" 2>&1 ||
+    { cat "$work/compare.log"; exit 1; }
+  for k in 0 1; do
+    clip="$work/compare/videos/side-by-side-$k.mp4"
+    size=$(ffprobe -v error -select_streams v:0 -show_entries stream=width,height,nb_frames \
+           -of csv=p=0 "$clip")
+    [ "$size" = "960,360,90" ] || { echo "$clip: $size, expected 960x360, 90 frames"; exit 1; }
+  done
+  [ ! -e "$work/compare/videos/side-by-side-2.mp4" ] || { echo "a third clip"; exit 1; }
 fi
 echo "every variant ran on DART; 1 and 2 threads identical; differs from MuJoCo"
