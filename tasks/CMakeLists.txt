@@ -24,12 +24,20 @@ add_library(ruda_run STATIC
 )
 target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_nn ruda_mpi ruda_dart_client ruda_bench)
 
+# the paper's claims (analysis/paper_claims.json) are compiled in, so an installed ruda has them
+file(READ analysis/paper_claims.json RUDA_PAPER_CLAIMS)
+configure_file(analysis/paper_claims.cc.in ${CMAKE_CURRENT_BINARY_DIR}/paper_claims.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS analysis/paper_claims.json)
 add_library(ruda_analysis STATIC
   analysis/analysis.cc
   analysis/analysis_figures.cc
   analysis/analysis_tables.cc
+  analysis/claims.cc
   analysis/gnuplot.cc
+  analysis/reproduction.cc
+  analysis/run_metrics.cc
   analysis/statistics.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/paper_claims.cc
 )
 target_link_libraries(ruda_analysis PUBLIC ruda_run)
 

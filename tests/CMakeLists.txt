@@ -72,6 +72,7 @@ gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # tasks: the simulation bound to the QD code
 add_executable(tasks_tests
   tasks/analysis/analysis_test.cc
+  tasks/analysis/claims_test.cc
   tasks/analysis/gnuplot_test.cc
   tasks/analysis/statistics_test.cc
   tasks/compare/compare_report_test.cc
@@ -238,7 +239,7 @@ if(RUDA_DART_BUILT)
                 --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
   # the QD loop on DART: every variant, and a SIGKILL followed by --resume
   add_test(NAME cli.run_dart_every_variant
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/dart_run_test.sh ${RUDA_BIN})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/dart_run_test.sh ${RUDA_BIN} ${RUDA_RENDER_BUILT})
   add_test(NAME cli.run_dart_killed_and_resumed
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume_test.sh ${RUDA_BIN} dart)
   set_tests_properties(cli.run_dart_every_variant cli.run_dart_killed_and_resumed
@@ -263,6 +264,10 @@ add_test(NAME cli.install_relocatable
 add_test(NAME cli.sweep_and_analyze
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_analyze_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/sweep-test)
 set_tests_properties(cli.sweep_and_analyze PROPERTIES TIMEOUT 1800)
+# ruda reproduce on a small grid: the claims and an independent check of their p-values
+add_test(NAME cli.reproduce_small_grid
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/reproduce_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/reproduce-test)
+set_tests_properties(cli.reproduce_small_grid PROPERTIES TIMEOUT 1800)
 ruda_cli_test(cli.analyze_needs_runs 2 "ruda: error: runs is required"
               ${RUDA_BIN} analyze)
 ruda_cli_test(cli.sweep_unknown_variant 1 "ruda: error: unknown variant 'nope'"

@@ -8,7 +8,9 @@ add_executable(ruda
   bench_command.cc
   eval_command.cc
   render_command.cc
+  reproduce_command.cc
   run_command.cc
+  sweep_runs.cc
 )
 target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda PRIVATE ruda_run ruda_analysis ruda_compare ruda_tasks_render

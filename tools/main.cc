@@ -1,7 +1,8 @@
 // ruda: batch MuJoCo simulation and quality-diversity experiments on a hexapod.
 //
 // Under mpirun or srun, rank 0 runs the command and every other rank serves it evaluations
-// (engine/mpi_worker.h); `run`, `sweep` and `bench --mpi` use them, other commands refuse.
+// (engine/mpi_worker.h); `run`, `sweep`, `reproduce` and `bench --mpi` use them, other commands
+// refuse.
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   add(ruda::add_compare_command(app));
   add(ruda::add_analyze_command(app));
   add(ruda::add_sweep_command(app));
+  add(ruda::add_reproduce_command(app));
 
   // every rank parses the same command line, so a mistake is reported before MPI starts
   try {
@@ -68,7 +70,8 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions) {
       if (!sub->parsed()) continue;
       const std::string name = sub->get_name();
-      if (ruda::mpi_world().size > 1 && name != "run" && name != "sweep" && name != "bench") {
+      if (ruda::mpi_world().size > 1 && name != "run" && name != "sweep" && name != "reproduce" &&
+          name != "bench") {
         throw std::runtime_error("ruda " + name +
                                  " does not use MPI: start it without mpirun or srun");
       }

@@ -8,6 +8,7 @@
 #include "engine/util/number_format.h"
 #include "tasks/analysis/analysis_parts.h"
 #include "tasks/analysis/gnuplot.h"
+#include "tasks/analysis/run_metrics.h"
 #include "tasks/analysis/statistics.h"
 #include "tasks/hexapod/hand_coded_grids.h"
 
@@ -21,14 +22,27 @@ constexpr int kThresholds = 40;  // f_min values in the coverage curves
 constexpr HandCodedSpace kSpaces[] = {HandCodedSpace::kDutyFactor,
                                       HandCodedSpace::kBodyOrientation};
 
-// the descriptors in 2-D: as they are, or their first two principal components
-RowMatrix to_plane(const RowMatrix& d, bool* projected) {
-  *projected = d.cols() > 2;
-  if (!*projected) return d;
-  const RowMatrix centred = d.rowwise() - d.colwise().mean();
+// the descriptors in 2-D: as they are, or on their first two principal components; `also`
+// (the buffer's descriptors) goes through the same projection
+struct Plane {
+  RowMatrix points, also;
+  bool projected = false;
+};
+Plane to_plane(const RowMatrix& d, const RowMatrix& also) {
+  Plane p;
+  p.projected = d.cols() > 2;
+  if (!p.projected) {
+    p.points = d;
+    p.also = also;
+    return p;
+  }
+  const Eigen::RowVectorXd mean = d.colwise().mean();
+  const RowMatrix centred = d.rowwise() - mean;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig((centred.transpose() * centred).eval());
   const Eigen::MatrixXd axes = eig.eigenvectors().rightCols(2).rowwise().reverse();
-  return centred * axes;
+  p.points = centred * axes;
+  if (also.rows() > 0) p.also = (also.rowwise() - mean) * axes;
+  return p;
 }
 
 std::string pretty(HandCodedSpace space) {
@@ -39,6 +53,13 @@ std::string score_label(const std::string& task) {
   if (task == "forward") return "final x (m)";
   if (task == "halfroll") return "-|pitch + pi/2| (rad)";
   return "distance travelled (m)";
+}
+
+// the fitness of the diversity figures (grids, coverage): navigation's is the orientation error
+std::string diversity_label(const std::string& task) {
+  return diversity_fitness(task) == EliteFitness::kOrientation
+             ? "orientation error of a circular trajectory (rad)"
+             : score_label(task);
 }
 
 // md's link to a figure
@@ -105,8 +126,9 @@ void append_score_figure(const std::string& task, const std::string& which,
 void append_archive_figure(const std::string& task, const std::string& v, const RunRecord& r,
                            FigureScript& f, std::ostream& md) {
   const auto& scores = r.elite_scores;
-  bool projected = false;
-  const RowMatrix plane = to_plane(r.archive.descriptors, &projected);
+  const Plane p = to_plane(r.archive.descriptors, r.archive.buffer_descriptors);
+  const bool projected = p.projected;
+  const RowMatrix& plane = p.points;
   const std::string csv = (f.data / ("archive-" + task + "-" + v + ".csv")).string();
   std::string text = "x,y,score,in_buffer\n";
   for (Eigen::Index i = 0; i < plane.rows(); ++i) {
@@ -115,6 +137,14 @@ void append_archive_figure(const std::string& task, const std::string& v, const 
             format_number(scores[i], 8) + "," + (r.archive.in_buffer[i] ? "1" : "0") + "\n";
   }
   write_file_atomically(csv, text);
+  // the buffer at its own descriptors: members the archive has since lost are drawn too
+  const std::string buffer_csv = (f.data / ("buffer-" + task + "-" + v + ".csv")).string();
+  std::string buffer_text = "x,y\n";
+  for (Eigen::Index i = 0; i < p.also.rows(); ++i) {
+    buffer_text += format_number(p.also(i, 0), 8) + "," +
+                   format_number(p.also.cols() > 1 ? p.also(i, 1) : 0.0, 8) + "\n";
+  }
+  write_file_atomically(buffer_csv, buffer_text);
   const std::string png = (f.figures / ("fig2-" + task + "-" + v + "-archive.png")).string();
   const std::string axis = projected ? "principal component" : "descriptor";
   f.script +=
@@ -127,10 +157,14 @@ void append_archive_figure(const std::string& task, const std::string& v, const 
       gnuplot_quoted(axis + " 2") + "\nset key outside right\nset grid\nset colorbox\n" +
       "set cblabel " + gnuplot_quoted(score_label(task)) + "\nset palette rgb 33,13,10\n" +
       "plot " + gnuplot_quoted(csv) +
-      " every ::1 using 1:2:3 with points pt 7 ps 0.5 lc palette title 'elites', " +
-      gnuplot_quoted(csv) +
-      " every ::1 using 1:($4 > 0 ? $2 : 1/0) with points pt 6 ps 1.0 lw 2 lc rgb 'orange' "
-      "title 'relevance buffer'\n";
+      " every ::1 using 1:2:3 with points pt 7 ps 0.5 lc palette title 'elites'" +
+      (p.also.rows() > 0
+           ? ", " + gnuplot_quoted(buffer_csv) +
+                 " every ::1 using 1:2 with points pt 6 ps 1.0 lw 2 lc rgb 'orange' title "
+                 "'relevance buffer (" +
+                 std::to_string(p.also.rows()) + ")'"
+           : std::string()) +
+      "\n";
   f.outputs.push_back(png);
   link_figure(md, "archive, " + v, png);
 }
@@ -138,13 +172,14 @@ void append_archive_figure(const std::string& task, const std::string& v, const 
 // the gnuplot commands of a grid figure: the 5^6 cells as nested 5 x 5 grids, best score per cell
 std::string grid_plot(const std::string& png, const std::string& title, const std::string& task,
                       const std::string& grid_csv) {
+  const std::string label = diversity_label(task);
   return "set output " + gnuplot_quoted(output_for(png)) + "\nset size ratio -1\nset title " +
          gnuplot_quoted(title) +
          "\nset xlabel 'nested levels of dimensions 1, 3, 5'\nset ylabel 'nested levels "
          "of dimensions 2, 4, 6'\n" +
          "set xrange [-0.5:124.5]\nset yrange [-0.5:124.5]\nunset grid\nset xtics 25\nset "
          "ytics 25\n" +
-         "set cblabel " + gnuplot_quoted("best " + score_label(task)) + "\n" +
+         "set cblabel " + gnuplot_quoted("best " + label) + "\n" +
          "unset arrow\nset for [i=1:24] arrow from i*5-0.5, graph 0 to i*5-0.5, graph 1 "
          "nohead lc rgb '#dddddd' lw 0.5 back\n" +
          "set for [i=1:24] arrow from graph 0, first i*5-0.5 to graph 1, first i*5-0.5 "
@@ -164,7 +199,8 @@ std::string grid_plot(const std::string& png, const std::string& title, const st
 void append_grid_figure(const std::string& task, const std::string& v, const RunRecord& r,
                         HandCodedSpace space, FigureScript& f, std::ostream& md) {
   const std::string name = space_name(space);
-  const auto best = best_score_per_cell(space, r.archive.elites, r.elite_scores);
+  const auto best =
+      best_score_per_cell(space, r.archive.elites, elite_fitness(r, diversity_fitness(task)));
   const std::string grid_csv = (f.data / ("grid-" + task + "-" + v + "-" + name + ".csv")).string();
   std::string g = "column,row,cell,best_score\n";
   for (long c = 0; c < kGridCells; ++c) {
@@ -197,7 +233,7 @@ std::vector<double> fitness_thresholds(const std::string& task,
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& v : variants) {
     for (const RunRecord* r : groups.at({task, v})) {
-      for (double s : r->elite_scores) {
+      for (double s : elite_fitness(*r, diversity_fitness(task))) {
         lo = std::min(lo, s);
         hi = std::max(hi, s);
       }
@@ -211,11 +247,11 @@ std::vector<double> fitness_thresholds(const std::string& task,
 
 // a group's coverage of the space at every threshold: median and quartiles across replications
 std::string coverage_csv(const std::vector<const RunRecord*>& g, HandCodedSpace space,
-                         const std::vector<double>& thresholds) {
+                         EliteFitness fitness, const std::vector<double>& thresholds) {
   std::vector<std::vector<double>> curves;
   for (const RunRecord* r : g) {
-    curves.push_back(
-        coverage_curve(best_score_per_cell(space, r->archive.elites, r->elite_scores), thresholds));
+    curves.push_back(coverage_curve(
+        best_score_per_cell(space, r->archive.elites, elite_fitness(*r, fitness)), thresholds));
   }
   std::string text = "min_fitness,coverage_median,coverage_q25,coverage_q75\n";
   for (int k = 0; k < kThresholds; ++k) {
@@ -238,14 +274,15 @@ void append_coverage_figure(const std::string& task, const std::vector<std::stri
   f.script += "set output " + gnuplot_quoted(output_for(png)) + "\nset title " +
               gnuplot_quoted(pretty(space) + " coverage given a minimum fitness, " + task +
                              "\n(median and interquartile range across replications)") +
-              "\nset xlabel " + gnuplot_quoted("minimum fitness: " + score_label(task)) +
+              "\nset xlabel " + gnuplot_quoted("minimum fitness: " + diversity_label(task)) +
               "\nset ylabel 'share of the 15625 cells (%)'\nset key outside right\nset "
               "grid\nunset colorbox\nplot ";
   int colour = 1;
   for (const auto& v : variants) {
     const std::string csv =
         (f.data / ("coverage-" + task + "-" + v + "-" + name + ".csv")).string();
-    write_file_atomically(csv, coverage_csv(groups.at({task, v}), space, thresholds));
+    write_file_atomically(
+        csv, coverage_csv(groups.at({task, v}), space, diversity_fitness(task), thresholds));
     f.script += std::string(colour == 1 ? "" : ", ") + gnuplot_quoted(csv) +
                 " every ::1 using 1:3:4 with filledcurves fs transparent solid 0.2 noborder lc " +
                 std::to_string(colour) + " notitle, " + gnuplot_quoted(csv) +

@@ -1,9 +1,13 @@
 // The analysis's numbers: final.csv, stats.csv and the report's tables (analysis_parts.h).
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 
 #include "engine/util/atomic_file.h"
 #include "engine/util/number_format.h"
 #include "tasks/analysis/analysis_parts.h"
+#include "tasks/analysis/run_metrics.h"
 #include "tasks/analysis/statistics.h"
 #include "tasks/hexapod/hand_coded_grids.h"
 
@@ -12,41 +16,32 @@ namespace {
 
 constexpr double kSignificance = 0.05;
 
-// the share of the space's cells an archive fills at all, in percent
-double coverage(const RunRecord& r, HandCodedSpace space) {
-  const auto best = best_score_per_cell(space, r.archive.elites, r.elite_scores);
-  return 100 * coverage_curve(best, {-std::numeric_limits<double>::infinity()})[0];
+const std::vector<double>& finals_of(const FinalValues& finals, const std::string& task,
+                                     const std::string& variant, const MetricSpec& m) {
+  return finals.at({task, variant}).at(metric_id(m));
 }
 
-struct Metric {
-  const char* name;
-  const char* label;
-  double (*value)(const RunRecord&);
-};
-const Metric kMetrics[] = {
-    {"task_score", "task score", [](const RunRecord& r) { return r.final_task_score; }},
-    {"container_score", "container score",
-     [](const RunRecord& r) { return r.final_container_score; }},
-    {"coverage_duty_factor", "Duty-Factor coverage (%)",
-     [](const RunRecord& r) { return coverage(r, HandCodedSpace::kDutyFactor); }},
-    {"coverage_body_orientation", "Body-Orientation coverage (%)",
-     [](const RunRecord& r) { return coverage(r, HandCodedSpace::kBodyOrientation); }},
-};
-
-const std::vector<double>& finals_of(const FinalValues& finals, const std::string& task,
-                                     const std::string& variant, const Metric& m) {
-  return finals.at({task, variant}).at(m.name);
+// the run's value, NaN dropped by the tests (relevant_share of a 1-elite archive)
+std::vector<double> defined(const std::vector<double>& v) {
+  std::vector<double> out;
+  for (double x : v) {
+    if (!std::isnan(x)) out.push_back(x);
+  }
+  return out;
 }
 
 // per variant: the median and interquartile range of every metric across replications
 void append_finals_table(const std::string& task, const std::vector<std::string>& variants,
                          const RunGroups& groups, const FinalValues& finals, std::ostream& md) {
-  md << "## " << task
-     << "\n\n| variant | runs | task score | container score | Duty-Factor "
-        "coverage (%) | Body-Orientation coverage (%) |\n|---|---|---|---|---|---|\n";
+  const std::vector<MetricSpec> metrics = task_metrics(task);
+  md << "## " << task << "\n\n| variant | runs";
+  for (const auto& m : metrics) md << " | " << metric_label(m, task);
+  md << " |\n|---|---";
+  for (std::size_t k = 0; k < metrics.size(); ++k) md << "|---";
+  md << "|\n";
   for (const auto& v : variants) {
     md << "| " << v << " | " << groups.at({task, v}).size();
-    for (const auto& m : kMetrics) {
+    for (const auto& m : metrics) {
       const auto& x = finals_of(finals, task, v, m);
       const auto iqr = interquartile_range(x);
       md << " | " << format_number(median(x), 4) << " [" << format_number(iqr[0], 3) << ", "
@@ -54,36 +49,46 @@ void append_finals_table(const std::string& task, const std::vector<std::string>
     }
     md << " |\n";
   }
-  md << "\nMedian [25th, 75th percentile] across replications.\n\n";
+  md << "\nMedian [25th, 75th percentile] across replications. Coverage is the share of the "
+        "space's 15 625 cells holding an elite (with fitness >= f_min where one is given; "
+     << (diversity_fitness(task) == EliteFitness::kOrientation
+             ? "here the orientation error of a circular trajectory, for every variant"
+             : "here the task's own score of each elite")
+     << "); relevant_share the share of elites near the task's 10 best "
+        "(tasks/analysis/run_metrics.h).\n\n";
 }
 
 // one metric's family: every pair of variants, Holm-Bonferroni within it; returns its size
 int append_metric_tests(const std::string& task, const std::vector<std::string>& variants,
-                        const Metric& m, const FinalValues& finals, std::ostream& md,
+                        const MetricSpec& m, const FinalValues& finals, std::ostream& md,
                         std::string& stats_csv) {
   std::vector<RankSumResult> tests;
   std::vector<std::pair<std::string, std::string>> pairs;
   for (std::size_t i = 0; i < variants.size(); ++i) {
     for (std::size_t j = i + 1; j < variants.size(); ++j) {
-      tests.push_back(wilcoxon_rank_sum(finals_of(finals, task, variants[i], m),
-                                        finals_of(finals, task, variants[j], m)));
+      const auto a = defined(finals_of(finals, task, variants[i], m));
+      const auto b = defined(finals_of(finals, task, variants[j], m));
+      if (a.empty() || b.empty()) continue;
+      tests.push_back(wilcoxon_rank_sum(a, b));
       pairs.emplace_back(variants[i], variants[j]);
     }
   }
   std::vector<double> p;
   for (const auto& t : tests) p.push_back(t.p);
+  if (tests.empty()) return 0;
   const auto adjusted = holm_bonferroni(p);
+  const std::string id = metric_id(m), label = metric_label(m, task);
   for (std::size_t k = 0; k < tests.size(); ++k) {
-    const auto& a = finals_of(finals, task, pairs[k].first, m);
-    const auto& b = finals_of(finals, task, pairs[k].second, m);
+    const auto a = defined(finals_of(finals, task, pairs[k].first, m));
+    const auto b = defined(finals_of(finals, task, pairs[k].second, m));
     const bool significant = adjusted[k] < kSignificance;
-    stats_csv += task + "," + m.name + "," + pairs[k].first + "," + pairs[k].second + "," +
+    stats_csv += task + "," + id + "," + pairs[k].first + "," + pairs[k].second + "," +
                  std::to_string(a.size()) + "," + std::to_string(b.size()) + "," +
                  format_number(median(a)) + "," + format_number(median(b)) + "," +
                  format_number(tests[k].w) + "," + format_number(tests[k].p) + "," +
                  format_number(adjusted[k]) + "," + (significant ? "true" : "false") + "," +
                  (tests[k].exact ? "exact" : "normal") + "\n";
-    md << "| " << m.label << " | " << pairs[k].first << " | " << pairs[k].second << " | "
+    md << "| " << label << " | " << pairs[k].first << " | " << pairs[k].second << " | "
        << format_number(median(a), 4) << " | " << format_number(median(b), 4) << " | "
        << format_number(tests[k].p, 3) << " | " << format_number(adjusted[k], 3)
        << (significant ? " *" : "") << " |\n";
@@ -98,24 +103,39 @@ void write_report_heading(std::ostream& md, std::size_t runs) {
      << "Runs grouped by task and variant; medians and interquartile ranges are across the "
         "replications (seeds) of a group. \"Fitness\" is the task's own score of each elite "
         "(forward: final x; halfroll: -|pitch + pi/2|; navigation: distance travelled), since "
-        "RUDA and R-MeS have no QD fitness.\n\n";
+        "RUDA and R-MeS have no QD fitness; navigation's diversity analysis (its grids, its "
+        "coverage given a minimum fitness) uses the orientation error of a circular trajectory "
+        "instead, computed for every variant's elites, as the paper does (Section 5.2.2).\n\n";
 }
 
 FinalValues write_final_csv(const RunGroups& groups, const std::filesystem::path& folder) {
-  std::string final_csv =
-      "task,variant,seed,dir,task_score,container_score,coverage_duty_factor,"
-      "coverage_body_orientation,archive_size\n";
+  // one column per metric of any task present, in the order the tasks list them; a cell is
+  // empty where the run's task has no such metric
+  std::vector<std::string> columns;
+  for (const auto& [key, g] : groups) {
+    for (const auto& m : task_metrics(key.first)) {
+      if (std::find(columns.begin(), columns.end(), metric_id(m)) == columns.end()) {
+        columns.push_back(metric_id(m));
+      }
+    }
+  }
+  std::string final_csv = "task,variant,seed,dir";
+  for (const auto& c : columns) final_csv += "," + c;
+  final_csv += ",archive_size\n";
   FinalValues finals;
   for (const auto& [key, g] : groups) {
     for (const RunRecord* r : g) {
       final_csv +=
           key.first + "," + key.second + "," + std::to_string(r->config.seed) + "," + r->dir;
-      for (const auto& m : kMetrics) {
-        const double v = m.value(*r);
-        finals[key][m.name].push_back(v);
+      std::map<std::string, double> values;
+      for (const auto& m : task_metrics(key.first)) {
+        values[metric_id(m)] = run_metric(*r, m);
+        finals[key][metric_id(m)].push_back(values[metric_id(m)]);
+      }
+      for (const auto& c : columns) {
         // appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "literal" + std::string
         final_csv += ',';
-        final_csv += format_number(v, 10);
+        if (values.count(c) && !std::isnan(values[c])) final_csv += format_number(values[c], 10);
       }
       final_csv += ',';
       final_csv += std::to_string(r->archive.elites.size()) + "\n";
@@ -143,7 +163,7 @@ int append_task_tables(const std::string& task, const std::vector<std::string>& 
         "within each metric; * significant at 0.05.\n\n| metric | a | b | median a | median b "
         "| p | p (Holm) |\n|---|---|---|---|---|---|---|\n";
   int comparisons = 0;
-  for (const auto& m : kMetrics) {
+  for (const auto& m : task_metrics(task)) {
     comparisons += append_metric_tests(task, variants, m, finals, md, stats_csv);
   }
   md << "\n";

@@ -245,6 +245,18 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
     r.elites.push_back(std::move(e));
     r.in_buffer.push_back(in_buffer.values[i] != 0);
   }
+  if (fs::exists(folder / "buffer_descriptors.npy")) {
+    const NpyArray b = load("buffer_descriptors");
+    if (b.rows() > 0 && b.row_width() != d) {
+      throw std::runtime_error((folder / "buffer_descriptors").string() +
+                               ".npy does not match descriptors.npy (" + std::to_string(d) +
+                               " columns)");
+    }
+    r.buffer_descriptors.resize(static_cast<Eigen::Index>(b.rows()), static_cast<Eigen::Index>(d));
+    for (std::size_t i = 0; i < b.rows(); ++i) {
+      for (std::size_t k = 0; k < d; ++k) r.buffer_descriptors(i, k) = b.values[i * d + k];
+    }
+  }
   return r;
 }
 

@@ -34,6 +34,9 @@ struct ArchiveRecords {
   std::vector<Individual> elites;
   RowMatrix descriptors;        // (elites x d)
   std::vector<bool> in_buffer;  // (elites)
+  // the relevance buffer's own descriptors, members no longer in the archive included (0 rows:
+  // the run has no buffer, or it is empty)
+  RowMatrix buffer_descriptors;
 };
 
 // reads dir/archive/ as write_archive_folder wrote it; throws std::runtime_error naming what is

@@ -38,6 +38,9 @@ RunRecord read_run_record(const std::string& dir) {
     summary >> summary_json;
     r.final_task_score = summary_json.at("task_score").get<double>();
     r.final_container_score = summary_json.at("container_score").get<double>();
+    r.evaluations = summary_json.value("evaluations", 0.0);
+    r.wall_s = summary_json.value("wall_s", 0.0);
+    r.evals_per_s = summary_json.value("evals_per_s", 0.0);
   } catch (const std::exception& e) {
     throw std::runtime_error(summary_path.string() + ": " + e.what());
   }

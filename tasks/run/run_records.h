@@ -18,6 +18,8 @@ struct RunRecord {
   std::vector<int> score_iterations;
   std::vector<double> task_scores, container_scores;
   double final_task_score = 0, final_container_score = 0;
+  // what the run cost (summary.json; 0 where an older summary lacks them)
+  double evaluations = 0, wall_s = 0, evals_per_s = 0;
   ArchiveRecords archive;
   std::vector<double> elite_scores;  // (elites) the task's score of each (elite_task_score)
 };

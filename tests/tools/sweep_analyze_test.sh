@@ -29,7 +29,7 @@ done
 [ "$(ls "$a/figures" | wc -l)" -eq ${#figures[@]} ] || { echo "unexpected figures"; exit 1; }
 # one row per run; one comparison per metric (two variants)
 [ "$(wc -l < "$a/final.csv")" -eq 5 ] || { echo "final.csv rows"; exit 1; }
-[ "$(wc -l < "$a/stats.csv")" -eq 5 ] || { echo "stats.csv rows"; exit 1; }
+[ "$(wc -l < "$a/stats.csv")" -eq 8 ] || { echo "stats.csv rows"; exit 1; }  # 7 metrics of forward
 grep -q "^forward,task_score,hc,ruda,2,2," "$a/stats.csv" || { echo "stats.csv content"; exit 1; }
 [ "$(head -1 "$a/data/curves-forward-ruda.csv")" = "iteration,task_median,task_q25,task_q75,container_median,container_q25,container_q75" ]
 if ls -A "$a" | grep -q -E 'partial|\.gp|\.tmp-'; then echo "temporary files left"; exit 1; fi

@@ -145,13 +145,20 @@ TEST_F(AnalysisTest, FinalCsvHasARowPerRunInGroupAndSeedOrder) {
 TEST_F(AnalysisTest, StatsCsvComparesTheVariantsOnEveryMetric) {
   const fs::path o = out("stats");
   const AnalysisSummary s = analyze_runs(*runs_, o.string());
-  EXPECT_EQ(s.comparisons, 4);
+  // forward's metrics (run_metrics.h task_metrics): both scores, both coverages, both given the
+  // paper's f_min = 1.4 m, and the share near the task's 10 best
+  EXPECT_EQ(s.comparisons, 7);
   const Table finals = read_csv(o / "final.csv");
   const Table stats = read_csv(o / "stats.csv");
-  ASSERT_EQ(stats.size(), 4u);
-  const char* metrics[] = {"task_score", "container_score", "coverage_duty_factor",
-                           "coverage_body_orientation"};
-  for (std::size_t k = 0; k < 4; ++k) {
+  ASSERT_EQ(stats.size(), 7u);
+  const char* metrics[] = {"task_score",
+                           "container_score",
+                           "coverage_duty_factor",
+                           "coverage_body_orientation",
+                           "coverage_duty_factor_fmin_1.4",
+                           "coverage_body_orientation_fmin_1.4",
+                           "relevant_share"};
+  for (std::size_t k = 0; k < 7; ++k) {
     SCOPED_TRACE(metrics[k]);
     const auto& r = stats[k];
     EXPECT_EQ(r.at("task"), "forward");

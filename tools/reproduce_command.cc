@@ -1,0 +1,102 @@
+// ruda reproduce: the paper's claims checked on a grid of runs: ruda sweep's grid (resumable,
+// local or under MPI), ruda analyze on it, then claims.json and reproduction.md.
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+#include "engine/util/file_read.h"
+#include "tasks/analysis/analysis.h"
+#include "tasks/analysis/claims.h"
+#include "tasks/analysis/reproduction.h"
+#include "tools/commands.h"
+#include "tools/sweep_runs.h"
+
+namespace ruda {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReproduceOptions {
+  SweepOptions sweep;
+  std::string claims;  // empty: the paper's, compiled in
+};
+
+template <typename T>
+std::string joined(const std::vector<T>& values) {
+  std::string out;
+  for (const auto& v : values) {
+    if (!out.empty()) out += ',';
+    if constexpr (std::is_same_v<T, std::string>) {
+      out += v;
+    } else {
+      out += std::to_string(v);
+    }
+  }
+  return out;
+}
+
+// the command that repeats this grid
+std::string repeat_command(const ReproduceOptions& o) {
+  const SweepOptions& s = o.sweep;
+  std::string c = "ruda reproduce --tasks " + joined(s.tasks) + " --variants " +
+                  joined(s.variants) + " --seeds " + joined(s.seeds) + " --iterations " +
+                  std::to_string(s.iterations);
+  if (!s.config.empty()) c += " --config " + s.config;
+  if (!s.engine.empty()) c += " --engine " + s.engine;
+  if (!o.claims.empty()) c += " --claims " + o.claims;
+  return c + " --jobs " + std::to_string(s.jobs) + " --out " + s.out;
+}
+
+int reproduce(ReproduceOptions o) {
+  if (o.sweep.out.empty()) o.sweep.out = "results/reproduction";
+  // the claims first: a mistake in them is found before hours of runs
+  const std::vector<Claim> claims =
+      o.claims.empty() ? paper_claims()
+                       : parse_claims(read_file(o.claims, "claims file"), o.claims);
+  const SweepPlan plan = run_sweep_grid(o.sweep);
+  const fs::path folder(plan.folder);
+  const AnalysisSummary analysis = analyze_runs(plan.run_dirs, (folder / "analysis").string());
+  const ReproductionSummary s = write_reproduction(
+      plan.run_dirs, claims, plan.folder, {repeat_command(o), "analysis/report.md", o.sweep.jobs});
+  std::printf(
+      "%d runs, %zu claims: %d hold, %d contradicted, %d not significant, %d not tested\n"
+      "claims:  %s\nreport:  %s\nanalysis: %s\n",
+      s.runs, claims.size(), s.holds, s.contradicted, s.not_significant, s.not_tested,
+      s.claims.c_str(), s.report.c_str(), analysis.report.c_str());
+  return 0;
+}
+
+}  // namespace
+
+CommandAction add_reproduce_command(CLI::App& app) {
+  auto o = std::make_shared<ReproduceOptions>();
+  SweepOptions& s = o->sweep;
+  // the paper's protocol by default (README "Reproducing the paper" for a reduced scale)
+  s.tasks = {"navigation", "forward", "halfroll"};
+  s.variants = {"ruda", "aurora", "rmes", "mes", "hc"};
+  s.seeds.resize(10);
+  std::iota(s.seeds.begin(), s.seeds.end(), 1);
+  s.iterations = 15000;
+  CLI::App* sub = app.add_subcommand(
+      "reproduce", "the paper's claims checked on a grid of runs: claims.json and reproduction.md");
+  sub->add_option("--tasks", s.tasks, "tasks")->delimiter(',')->capture_default_str();
+  sub->add_option("--variants", s.variants, "variants")->delimiter(',')->capture_default_str();
+  sub->add_option("--seeds", s.seeds, "seeds")->delimiter(',')->capture_default_str();
+  sub->add_option("--iterations", s.iterations, "iterations per run")->capture_default_str();
+  sub->add_option("--jobs", s.jobs, "runs at a time (threads are shared among them)")
+      ->capture_default_str();
+  sub->add_option("--config", s.config,
+                  "a run configuration applied to every run (e.g. "
+                  "tasks/analysis/reduced_scale.json)");
+  sub->add_option("--engine", s.engine, "simulator of every run: mujoco or dart")
+      ->check(CLI::IsMember({"mujoco", "dart"}));
+  sub->add_option("--claims", o->claims,
+                  "claims to check (default: the paper's, tasks/analysis/paper_claims.json)");
+  sub->add_option("--out", s.out,
+                  "folder: runs/, logs/, analysis/, claims.json, reproduction.md "
+                  "(default results/reproduction)");
+  add_mpi_timeout_option(sub);
+  return [o] { return reproduce(*o); };
+}
+
+}  // namespace ruda
