@@ -15,7 +15,7 @@ PACKAGES=(
   libeigen3-dev nlohmann-json3-dev libgtest-dev libconcurrentqueue-dev libcli11-dev
   libosmesa6-dev liblodepng-dev ffmpeg
   libdart-dev libdart-external-ikfast-dev libdart-collision-ode-dev libdart-collision-bullet-dev
-  gnuplot-nox
+  gnuplot-nox python3
   libopenmpi-dev openmpi-bin
   clang libomp-dev libclang-rt-dev clang-format ccache
 )

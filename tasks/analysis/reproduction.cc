@@ -148,7 +148,22 @@ void write_claim_details(std::ostream& md, const std::vector<ClaimResult>& resul
          << p_text(t.p_adjusted) << (t.direction < 0 ? " (opposite)" : "") << " |\n";
     }
     md << "\nStatus: **" << claim_status_name(r.status) << "**; the smallest adjusted p these "
-       << "runs allow is " << p_text(r.reachable_p) << ".\n\n";
+       << "runs allow is " << p_text(r.reachable_p) << ".";
+    // a metric every run of the claim scores alike cannot separate anything at this scale
+    std::set<std::pair<std::string, std::string>> said;
+    for (const auto& g : r.groups) {
+      const bool constant =
+          std::all_of(r.groups.begin(), r.groups.end(), [&](const GroupValues& h) {
+            return h.metric != g.metric || h.task != g.task ||
+                   std::all_of(h.values.begin(), h.values.end(),
+                               [&](double v) { return v == g.values.front(); });
+          });
+      if (constant && !g.values.empty() && said.insert({g.task, g.metric}).second) {
+        md << " Every run has " << g.metric << " = " << format_number(g.values.front(), 4) << " on "
+           << g.task << ": the metric does not separate the variants at this scale.";
+      }
+    }
+    md << "\n\n";
   }
 }
 
