@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # Kills `ruda run` with SIGKILL after its first checkpoint, resumes it, and checks that the final
 # archive and scores are byte-identical to an uninterrupted run's: kill_resume_test.sh RUDA
-# [ENGINE] (mujoco by default; dart runs 20 iterations, since it simulates ~3x slower).
+# [ENGINE] (mujoco by default; dart runs 16 iterations of 8, since it simulates ~3x slower).
 set -euo pipefail
 ruda=$1
 engine=${2:-mujoco}
-iterations=40
-[ "$engine" = dart ] && iterations=20
+iterations=40 batch=16
+[ "$engine" = dart ] && iterations=16 batch=8
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cat > "$work/config.json" <<JSON
-{"task": "forward", "variant": "ruda", "iterations": $iterations, "batch_size": 16,
+{"task": "forward", "variant": "ruda", "iterations": $iterations, "batch_size": $batch,
  "target_size": 60, "encoder_max_epochs": 2, "encoder_first_gap": 3, "task_period": 5,
  "refill_period": 4, "checkpoint_iterations": 3, "seed": 3, "threads": 2, "engine": "$engine"}
 JSON
