@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
+#include <type_traits>
 
 #include "engine/util/file_read.h"
 #include "tasks/analysis/analysis.h"

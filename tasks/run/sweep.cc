@@ -42,6 +42,17 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
         const std::string name = t + "-" + v + "-s" + std::to_string(seed);
         const std::string dir = (out / "runs" / name).string();
         plan.run_dirs.push_back(dir);
+        // a run kept or resumed must be on the engine asked for: a grid is one engine's
+        const bool kept = fs::exists(fs::path(dir) / "summary.json") ||
+                          fs::exists(fs::path(dir) / "checkpoint.bin");
+        if (kept && !o.engine.empty() && fs::exists(fs::path(dir) / "config.json")) {
+          RunConfig c;
+          read_config_file((fs::path(dir) / "config.json").string(), c);
+          if (c.engine != o.engine) {
+            throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
+                                        ": give the sweep another --out");
+          }
+        }
         if (fs::exists(fs::path(dir) / "summary.json")) continue;
         std::vector<std::string> args = {ruda, "run"};
         if (fs::exists(fs::path(dir) / "checkpoint.bin")) {

@@ -105,6 +105,34 @@ TEST(SweepTest, AConfigurationFileIsPassedToEveryNewRun) {
   fs::remove_all(out);
 }
 
+TEST(SweepTest, AnEngineIsPassedToNewRunsAndARunOnAnotherIsRefused) {
+  const fs::path out = fresh_folder("sweep-engine");
+  SweepOptions o = small_grid(out);
+  o.tasks = {"forward"};
+  o.variants = {"hc"};
+  o.seeds = {1};
+  o.engine = "dart";
+  const SweepPlan plan = plan_sweep(o, kRuda);
+  ASSERT_EQ(plan.jobs.size(), 1u);
+  Args expected = fresh_run_args(plan, "forward", "hc", 1, plan.run_dirs[0]);
+  expected.insert(expected.end() - 2, {"--engine", "dart"});
+  EXPECT_EQ(plan.jobs[0].args, expected);
+  // a finished MuJoCo run in the folder: a DART grid cannot keep it
+  fs::create_directories(plan.run_dirs[0]);
+  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json") << R"({"engine": "mujoco"})";
+  std::ofstream(fs::path(plan.run_dirs[0]) / "summary.json") << "{}";
+  try {
+    plan_sweep(o, kRuda);
+    ADD_FAILURE() << "a MuJoCo run was kept in a DART sweep";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("was run on mujoco, not dart"), std::string::npos)
+        << e.what();
+  }
+  o.engine = "mujoco";
+  EXPECT_TRUE(plan_sweep(o, kRuda).jobs.empty());
+  fs::remove_all(out);
+}
+
 TEST(SweepTest, AFinishedRunIsKeptAnInterruptedOneResumedAnOtherRestarted) {
   const fs::path out = fresh_folder("sweep-resume");
   SweepOptions o = small_grid(out);
