@@ -33,7 +33,9 @@ ctest --test-dir build-minimal --output-on-failure -j"$jobs" \
 # (exit codes, files left, throughput and memory over minutes), which the Release stage covers;
 # the code paths they take run under the sanitizers in the other tests (a resumed run:
 # ExperimentTest; MPI: cli.mpi_equal; a sweep: cli.sweep_and_analyze), and LSan checks leaks
-# where the soak would only see RSS
+# where the soak would only see RSS. Likewise the QD loop on DART (every variant, killed and
+# resumed) and ruda reproduce's grid: their C++ runs under the sanitizers in dart_tests,
+# ClaimsTest and the sweep test
 stage "tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
 # -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers;
 # without -DNDEBUG, so Eigen's and our assertions are checked too
@@ -43,7 +45,7 @@ cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'cli.mpi_faults|cli.run_fault_injection|cli.run_killed_and_resumed|cli.mpi_sweep|cli.soak'
+  -E 'cli.mpi_faults|cli.run_fault_injection|cli.run_killed_and_resumed|cli.mpi_sweep|cli.soak|cli.run_dart_|cli.reproduce_small_grid'
 
 # gcc's libgomp is invisible to ThreadSanitizer; clang with LLVM's libomp and its Archer tool
 # tells TSan about OpenMP's synchronisation
