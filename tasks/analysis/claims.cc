@@ -207,11 +207,6 @@ std::vector<ClaimResult> check_claims(const std::vector<Claim>& claims,
         }
       }
     }
-    if (!res.missing.empty()) {
-      res.p = res.p_adjusted = res.reachable_p = kNaN;
-      results.push_back(std::move(res));
-      continue;
-    }
     std::vector<double> p;
     double smallest = 1;
     for (const auto& task : claim.tasks) {
@@ -219,8 +214,10 @@ std::vector<ClaimResult> check_claims(const std::vector<Claim>& claims,
         const std::string id = metric_id(m);
         for (const auto& a : claim.greater) {
           for (const auto& b : claim.lesser) {
-            const GroupValues& ga = values.at({task, id, a});
-            const GroupValues& gb = values.at({task, id, b});
+            // a pair with a group not run is left out (the claim is then tested in part)
+            const auto ia = values.find({task, id, a}), ib = values.find({task, id, b});
+            if (ia == values.end() || ib == values.end()) continue;
+            const GroupValues &ga = ia->second, &gb = ib->second;
             PairTest t{task, id, a, b, ga.values.size(), gb.values.size(), ga.median, gb.median};
             if (ga.values.empty() || gb.values.empty()) {
               res.missing.push_back(task + "/" + (ga.values.empty() ? a : b) + " (" + id + ")");
@@ -239,9 +236,9 @@ std::vector<ClaimResult> check_claims(const std::vector<Claim>& claims,
         }
       }
     }
-    if (!res.missing.empty()) {
+    res.complete = res.missing.empty();
+    if (res.pairs.empty()) {
       res.p = res.p_adjusted = res.reachable_p = kNaN;
-      res.pairs.clear();
       results.push_back(std::move(res));
       continue;
     }
@@ -325,6 +322,7 @@ json claims_json(const std::vector<ClaimResult>& results) {
                     {"pairs", pairs},
                     {"reachable_p", number_or_null(r.reachable_p)},
                     {"seeds_needed", r.seeds_needed},
+                    {"complete", r.complete},
                     {"missing", missing},
                     {"groups", groups}});
   }

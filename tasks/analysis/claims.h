@@ -6,9 +6,11 @@
 //   holds           every pair in the claimed direction with adjusted p < threshold
 //   contradicted    some pair significant (adjusted p < threshold) the other way
 //   not significant otherwise
-//   not tested      a group it needs has no runs
-// The claim's p and p_adjusted are its weakest pair's (the largest), since it holds only if all
-// pairs do.
+//   not tested      no pair can be tested: a group of each has no runs
+// A pair whose group has no runs (a task or variant left out of the grid) is left out; the
+// claim is then tested on the others, Holm over those, and marked incomplete with what is
+// missing. The claim's p and p_adjusted are its weakest pair's (the largest), since it holds only
+// if all pairs do.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -62,6 +64,7 @@ struct ClaimResult {
   std::vector<PairTest> pairs;
   std::vector<GroupValues> groups;
   std::vector<std::string> missing;  // "task/variant" with no runs
+  bool complete = false;             // every pair of the claim tested
   int agreeing = 0;                  // pairs in the claimed direction, significant or not
   // the smallest adjusted p these runs could give at all (every pair at the exact test's
   // minimum), and the seeds per variant needed before the threshold can be reached

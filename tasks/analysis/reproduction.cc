@@ -99,7 +99,8 @@ void write_claims_table(std::ostream& md, const std::vector<ClaimResult>& result
     const Claim& c = r.claim;
     md << "| " << c.id << " | " << c.text << " | " << p_text(r.p) << " | " << p_text(r.p_adjusted)
        << " | " << format_number(c.threshold, 3) << (c.threshold_reported ? "" : " (not reported)")
-       << " | **" << claim_status_name(r.status) << "** | ";
+       << " | **" << claim_status_name(r.status) << "**"
+       << (r.status != ClaimStatus::kNotTested && !r.complete ? " (in part)" : "") << " | ";
     if (r.status == ClaimStatus::kNotTested) {
       md << "- | " << r.seeds_needed << " |\n";
     } else {
@@ -109,7 +110,8 @@ void write_claims_table(std::ostream& md, const std::vector<ClaimResult>& result
   md << "\nTwo-sided Wilcoxon rank-sum tests over the runs' final values (one per seed), "
         "Holm-Bonferroni within each claim, as the paper tests. A claim holds when every pair "
         "goes the claimed way with adjusted p below its threshold, is contradicted when a pair "
-        "is significant the other way, and is otherwise not significant. *Seeds needed*: with "
+        "is significant the other way, and is otherwise not significant; *in part*: tested on "
+        "the pairs whose groups were run, the others missing. *Seeds needed*: with "
         "that many seeds per variant the claim's pairs, all at the exact test's smallest p, "
         "could reach the threshold under Holm at all; with fewer, no data can make it "
         "hold.\n\n";
@@ -122,12 +124,16 @@ void write_claim_details(std::ostream& md, const std::vector<ClaimResult>& resul
     md << "### " << c.id << ": " << c.text << "\n\n";
     if (!c.quote.empty()) md << "> " << c.quote << " (Section " << c.section << ")\n\n";
     if (!c.interpretation.empty()) md << "Measured as: " << c.interpretation << ".\n\n";
-    if (r.status == ClaimStatus::kNotTested) {
-      md << "Not tested: no runs for ";
+    auto say_missing = [&](const char* what) {
+      md << what;
       for (std::size_t k = 0; k < r.missing.size(); ++k) md << (k ? ", " : "") << r.missing[k];
       md << ".\n\n";
+    };
+    if (r.status == ClaimStatus::kNotTested) {
+      say_missing("Not tested: no runs for ");
       continue;
     }
+    if (!r.complete) say_missing("Tested in part (Holm over the pairs below): no runs for ");
     md << "| task | metric | greater | lesser | median greater [IQR] | median lesser [IQR] | p "
           "| p Holm |\n|---|---|---|---|---|---|---|---|\n";
     auto find_group = [&](const std::string& task, const std::string& metric,

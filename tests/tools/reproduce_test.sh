@@ -30,8 +30,11 @@ import json, sys
 claims = {c["id"]: c for c in json.load(open(sys.argv[1]))}
 assert claims["C4"]["status"] == "not tested", claims["C4"]["status"]
 assert "navigation/ruda" in claims["C4"]["missing"]
-assert claims["C2"]["status"] == "not tested"  # needs hc
-assert claims["C1"]["status"] != "not tested"
+# C2 compares with hc too: tested on the pairs without it, and said to be incomplete
+assert claims["C2"]["status"] != "not tested" and not claims["C2"]["complete"]
+assert claims["C2"]["missing"] == ["forward/hc"], claims["C2"]["missing"]
+assert all(p["lesser"] != "hc" for p in claims["C2"]["pairs"])
+assert claims["C1"]["status"] != "not tested" and claims["C1"]["complete"]
 assert all("median" in g for g in claims["C1"]["groups"])
 PY
 python3 "$here/check_claims.py" "$out"

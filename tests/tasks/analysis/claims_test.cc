@@ -148,16 +148,31 @@ TEST(ClaimsTest, AdjustedPValuesAreHolmWithinTheClaim) {
   EXPECT_EQ(r[0].pairs[0].p, wilcoxon_rank_sum(ruda, aurora).p);
 }
 
-TEST(ClaimsTest, AMissingGroupIsNotTestedAndSaysWhich) {
-  const auto r = check_claims({forward_claim()}, grid({{"ruda", 1.0}, {"aurora", 0.0}}));
-  EXPECT_EQ(r[0].status, ClaimStatus::kNotTested);
-  EXPECT_EQ(r[0].missing, (std::vector<std::string>{"forward/rmes"}));
-  EXPECT_TRUE(std::isnan(r[0].p));
-  const nlohmann::json j = claims_json(r);
+TEST(ClaimsTest, AMissingGroupLeavesItsPairsOutAndSaysWhich) {
+  // rmes not run: ruda > aurora is tested alone, and the claim says it is incomplete
+  const auto part = check_claims({forward_claim()}, grid({{"ruda", 1.0}, {"aurora", 0.0}}));
+  EXPECT_EQ(part[0].status, ClaimStatus::kHolds);
+  EXPECT_FALSE(part[0].complete);
+  EXPECT_EQ(part[0].missing, (std::vector<std::string>{"forward/rmes"}));
+  ASSERT_EQ(part[0].pairs.size(), 1u);
+  EXPECT_EQ(part[0].pairs[0].p_adjusted, part[0].pairs[0].p);  // Holm over one pair
+  EXPECT_EQ(claims_json(part)[0]["complete"], false);
+
+  // aurora not run: no pair is left, nothing is tested
+  const auto none = check_claims({forward_claim()}, grid({{"ruda", 1.0}, {"rmes", 0.0}}));
+  EXPECT_EQ(none[0].status, ClaimStatus::kNotTested);
+  EXPECT_EQ(none[0].missing, (std::vector<std::string>{"forward/aurora"}));
+  EXPECT_TRUE(std::isnan(none[0].p));
+  const nlohmann::json j = claims_json(none);
   ASSERT_TRUE(j.is_array());
   EXPECT_EQ(j[0]["status"], "not tested");
   EXPECT_TRUE(j[0]["p"].is_null());
   EXPECT_EQ(j[0]["id"], "T1");
+
+  // every group run: complete
+  EXPECT_TRUE(
+      check_claims({forward_claim()}, grid({{"ruda", 1.0}, {"rmes", 2.0}, {"aurora", 0.0}}))[0]
+          .complete);
 }
 
 TEST(ClaimsTest, ClaimsJsonCarriesEveryGroupsMedian) {
