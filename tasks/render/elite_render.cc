@@ -155,9 +155,7 @@ void RenderSettings::validate() const {
                                 format_fixed(seconds, 3) + ")");
   }
   if (threads < 0) throw std::invalid_argument("--threads must not be negative");
-  if (engine != "mujoco" && engine != "dart") {
-    throw std::invalid_argument("unknown engine '" + engine + "' (mujoco or dart)");
-  }
+  check_engine_name(engine);
 }
 
 int RenderSettings::frames() const {

@@ -99,12 +99,6 @@ Field boolean(const char* name, bool RunConfig::*member) {
           [=](const RunConfig& c) { return json(c.*member); }};
 }
 
-void check_engine(const std::string& s) {
-  if (s != "mujoco" && s != "dart") {
-    throw std::invalid_argument("unknown engine '" + s + "' (mujoco or dart)");
-  }
-}
-
 void check_dart_collision(const std::string& s) {
   if (s != "ode" && s != "bullet" && s != "fcl" && s != "dart") {
     throw std::invalid_argument("unknown collision detector '" + s +
@@ -121,7 +115,7 @@ const std::vector<Field>& fields() {
       unsigned_integer("seed", &RunConfig::seed),
       integer("threads", &RunConfig::threads, 0, 1024),
       text("model", &RunConfig::model),
-      text("engine", &RunConfig::engine, [](const std::string& s) { check_engine(s); }),
+      text("engine", &RunConfig::engine, [](const std::string& s) { check_engine_name(s); }),
       text("dart_collision", &RunConfig::dart_collision,
            [](const std::string& s) { check_dart_collision(s); }),
       integer("batch_size", &RunConfig::batch_size, 1, 1'000'000),
@@ -175,6 +169,12 @@ const char* variant_name(Variant v) {
       return "hc";
   }
   return "unknown";
+}
+
+void check_engine_name(const std::string& name) {
+  if (name != "mujoco" && name != "dart") {
+    throw std::invalid_argument("unknown engine '" + name + "' (mujoco or dart)");
+  }
 }
 
 bool variant_has_fitness(Variant v) {

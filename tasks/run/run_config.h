@@ -16,6 +16,9 @@ enum class Variant { kRuda, kAurora, kRmes, kMes, kHc };
 // "ruda", "aurora", "rmes", "mes" or "hc"; throws std::invalid_argument otherwise
 Variant parse_variant(const std::string& name);
 const char* variant_name(Variant v);
+// "mujoco" or "dart"; throws std::invalid_argument naming the choices otherwise
+void check_engine_name(const std::string& name);
+
 bool variant_has_fitness(Variant v);     // aurora, mes, hc
 bool variant_uses_relevance(Variant v);  // ruda, rmes
 bool variant_learns(Variant v);          // ruda, aurora

@@ -22,9 +22,7 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
     RunConfig c;
     read_config_file(o.config, c);
   }
-  if (!o.engine.empty() && o.engine != "mujoco" && o.engine != "dart") {
-    throw std::invalid_argument("unknown engine '" + o.engine + "' (mujoco or dart)");
-  }
+  if (!o.engine.empty()) check_engine_name(o.engine);
   if (o.iterations < 1 || o.jobs < 1) {
     throw std::invalid_argument("--iterations and --jobs must be at least 1");
   }
