@@ -6,7 +6,7 @@
 #include "engine/genome_file.h"
 #include "engine/mujoco_model.h"
 #include "engine/random_genomes.h"
-#include "engine/util/build_info.h"
+#include "engine/render/offscreen_renderer.h"
 #include "engine/util/progress.h"
 #include "tasks/compare/compare_report.h"
 #include "tasks/render/side_by_side.h"
@@ -38,10 +38,8 @@ int run_compare(CompareCommandOptions& o) {
   }
   if (o.random < 1) throw std::invalid_argument("--random must be at least 1");
   if (o.videos < 0) throw std::invalid_argument("--video must not be negative");
-  if (o.videos > 0 && !build_info().render) {
-    throw std::runtime_error(
-        "--video: this ruda was built without rendering (install libosmesa6-dev and "
-        "liblodepng-dev and configure with -DRUDA_RENDER=ON)");
+  if (std::string why; o.videos > 0 && !render_available(&why)) {
+    throw std::runtime_error("--video: " + why);
   }
   const std::string dir = o.out.empty() ? timestamped_folder("compare") : o.out;
   if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {

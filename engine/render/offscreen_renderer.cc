@@ -36,6 +36,8 @@ struct OffscreenRenderer::Gl {
   }
 };
 
+bool render_available(std::string*) { return true; }
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, RenderQuality quality)
     : m_(m), width_(width), height_(height), quality_(quality), gl_(std::make_unique<Gl>()) {
   if (width < 16 || height < 16 || width > kMaxRenderSize || height > kMaxRenderSize) {

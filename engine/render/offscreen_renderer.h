@@ -40,6 +40,10 @@ struct RenderQuality {
 // throws std::invalid_argument for anything else
 RenderQuality parse_render_quality(const std::string& name);
 
+// whether this build renders; otherwise *why names the packages and the CMake option (so a
+// command can refuse before its other work, as dart_backend_available lets it for DART)
+bool render_available(std::string* why = nullptr);
+
 // the largest image a renderer may be built for, per side
 inline constexpr int kMaxRenderSize = 4096;
 

@@ -14,6 +14,11 @@ constexpr const char* kRenderMissing =
 
 }  // namespace
 
+bool render_available(std::string* why) {
+  if (why) *why = kRenderMissing;
+  return false;
+}
+
 std::string encode_png(const RgbImage&) { throw RenderError(kRenderMissing); }
 
 struct OffscreenRenderer::Gl {};
