@@ -56,9 +56,11 @@ int reproduce(ReproduceOptions o) {
                        : parse_claims(read_file(o.claims, "claims file"), o.claims);
   const SweepPlan plan = run_sweep_grid(o.sweep);
   const fs::path folder(plan.folder);
-  const AnalysisSummary analysis = analyze_runs(plan.run_dirs, (folder / "analysis").string());
+  // each run's archive read once, for the analysis and the claims
+  const std::vector<RunRecord> runs = read_run_records(plan.run_dirs);
+  const AnalysisSummary analysis = analyze_records(runs, (folder / "analysis").string());
   const ReproductionSummary s = write_reproduction(
-      plan.run_dirs, claims, plan.folder, {repeat_command(o), "analysis/report.md", o.sweep.jobs});
+      runs, claims, plan.folder, {repeat_command(o), "analysis/report.md", o.sweep.jobs});
   std::printf(
       "%d runs, %zu claims: %d hold, %d contradicted, %d not significant, %d not tested\n"
       "claims:  %s\nreport:  %s\nanalysis: %s\n",

@@ -41,8 +41,11 @@ std::map<std::string, std::vector<std::string>> variants_by_task(const RunGroups
 
 AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::string& out) {
   if (dirs.empty()) throw std::invalid_argument("no run folders to analyse");
-  std::vector<RunRecord> runs;
-  for (const auto& d : dirs) runs.push_back(read_run_record(d));
+  return analyze_records(read_run_records(dirs), out);
+}
+
+AnalysisSummary analyze_records(const std::vector<RunRecord>& runs, const std::string& out) {
+  if (runs.empty()) throw std::invalid_argument("no run folders to analyse");
   const RunGroups groups = group_runs(runs);
 
   const fs::path folder(out);

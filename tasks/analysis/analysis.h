@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "tasks/run/run_records.h"
+
 namespace ruda {
 
 struct AnalysisSummary {
@@ -28,5 +30,9 @@ struct AnalysisSummary {
 // reads every run folder, analyses and writes into out (created); throws std::runtime_error
 // naming a run folder that is not finished or malformed, and std::invalid_argument for no runs
 AnalysisSummary analyze_runs(const std::vector<std::string>& run_dirs, const std::string& out);
+
+// the same from runs already read (read_run_records), so that a caller reading them for other
+// work too reads each archive once
+AnalysisSummary analyze_records(const std::vector<RunRecord>& runs, const std::string& out);
 
 }  // namespace ruda

@@ -175,12 +175,10 @@ void write_claim_details(std::ostream& md, const std::vector<ClaimResult>& resul
 
 }  // namespace
 
-ReproductionSummary write_reproduction(const std::vector<std::string>& run_dirs,
+ReproductionSummary write_reproduction(const std::vector<RunRecord>& runs,
                                        const std::vector<Claim>& claims, const std::string& out,
                                        const ReproductionContext& context) {
-  if (run_dirs.empty()) throw std::invalid_argument("no run folders to check the claims on");
-  std::vector<RunRecord> runs;
-  for (const auto& d : run_dirs) runs.push_back(read_run_record(d));
+  if (runs.empty()) throw std::invalid_argument("no run folders to check the claims on");
   const std::vector<ClaimResult> results = check_claims(claims, runs);
 
   ReproductionSummary s;

@@ -25,9 +25,9 @@ struct ReproductionContext {
   int parallel_runs = 1;        // runs that shared the machine at a time
 };
 
-// reads the finished runs, checks the claims and writes claims.json and reproduction.md into
-// out (atomically); throws std::runtime_error naming a run folder that is not finished
-ReproductionSummary write_reproduction(const std::vector<std::string>& run_dirs,
+// checks the claims against finished runs (read_run_records) and writes claims.json and
+// reproduction.md into out (atomically); throws std::invalid_argument for no runs
+ReproductionSummary write_reproduction(const std::vector<RunRecord>& runs,
                                        const std::vector<Claim>& claims, const std::string& out,
                                        const ReproductionContext& context);
 

@@ -85,4 +85,11 @@ RunRecord read_run_record(const std::string& dir) {
   return r;
 }
 
+std::vector<RunRecord> read_run_records(const std::vector<std::string>& dirs) {
+  std::vector<RunRecord> runs;
+  runs.reserve(dirs.size());
+  for (const auto& d : dirs) runs.push_back(read_run_record(d));
+  return runs;
+}
+
 }  // namespace ruda

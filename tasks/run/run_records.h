@@ -29,4 +29,7 @@ struct RunRecord {
 // summary.json)
 RunRecord read_run_record(const std::string& dir);
 
+// every folder's, in the order given
+std::vector<RunRecord> read_run_records(const std::vector<std::string>& dirs);
+
 }  // namespace ruda
