@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ruda {
@@ -24,7 +25,10 @@ Archive::Archive(ArchiveConfig config, const Metric* metric, double threshold)
   if (config.k < 1) throw std::invalid_argument("archive k must be at least 1");
 }
 
-void Archive::clear() { elites_.clear(); }
+void Archive::clear() {
+  elites_.clear();
+  elite_stretch_.clear();
+}
 
 void Archive::restore(std::vector<Individual> elites, RowMatrix descriptors) {
   if (static_cast<Eigen::Index>(elites.size()) != descriptors.rows()) {
@@ -33,9 +37,24 @@ void Archive::restore(std::vector<Individual> elites, RowMatrix descriptors) {
   elites_ = std::move(elites);
   descriptors_ = std::move(descriptors);
   if (descriptors_.rows() == 0) descriptors_.resize(0, 0);
+  elite_stretch_.clear();
 }
 
-void Archive::append(Individual&& ind, const Eigen::VectorXd& descriptor) {
+void Archive::check_stretch_cache() const {
+  if (metric_->revision() != stretch_revision_ || elite_stretch_.size() != elites_.size()) {
+    elite_stretch_.assign(elites_.size(), std::numeric_limits<double>::quiet_NaN());
+    stretch_revision_ = metric_->revision();
+  }
+}
+
+double Archive::elite_stretch(std::size_t slot) const {
+  check_stretch_cache();
+  double& s = elite_stretch_[slot];
+  if (std::isnan(s)) s = metric_->stretch(descriptors_.row(static_cast<Eigen::Index>(slot)));
+  return s;
+}
+
+void Archive::append(Individual&& ind, const Eigen::VectorXd& descriptor, double stretch) {
   if (elites_.empty()) {
     descriptors_.resize(std::max<Eigen::Index>(descriptors_.rows(), 64), descriptor.size());
   } else if (descriptor.size() != descriptors_.cols()) {
@@ -46,6 +65,7 @@ void Archive::append(Individual&& ind, const Eigen::VectorXd& descriptor) {
   if (n == descriptors_.rows()) descriptors_.conservativeResize(2 * n, Eigen::NoChange);
   descriptors_.row(n) = descriptor.transpose();
   elites_.push_back(std::move(ind));
+  elite_stretch_.push_back(stretch);
 }
 
 double Archive::mean_of_k_smallest(Eigen::VectorXd& d, std::ptrdiff_t exclude) const {
@@ -65,9 +85,12 @@ double Archive::novelty(const Eigen::VectorXd& descriptor, std::ptrdiff_t exclud
   return mean_of_k_smallest(scratch_, exclude);
 }
 
-AddStatus Archive::add(Individual ind, const Eigen::VectorXd& descriptor) {
+AddStatus Archive::add(Individual ind, const Eigen::VectorXd& descriptor, double* novelty) {
+  check_stretch_cache();
+  const double stretch = metric_->stretch(descriptor);
+  if (novelty) *novelty = 0;
   if (elites_.empty()) {
-    append(std::move(ind), descriptor);
+    append(std::move(ind), descriptor, stretch);
     return AddStatus::kAdded;
   }
   if (descriptor.size() != descriptors_.cols()) {
@@ -75,8 +98,9 @@ AddStatus Archive::add(Individual ind, const Eigen::VectorXd& descriptor) {
                                 " dimensions, the archive " + std::to_string(descriptors_.cols()));
   }
 
-  // the two nearest elites, seen from the candidate
-  metric_->distances_from(descriptor, descriptors(), scratch_);
+  // one pass from the candidate: its two nearest elites, then its novelty (which reorders the
+  // distances, so the two are read first)
+  Metric::stretched_distances(descriptor, stretch, descriptors(), scratch_);
   Eigen::Index nn = 0, second = -1;
   for (Eigen::Index i = 1; i < scratch_.size(); ++i) {
     if (scratch_[i] < scratch_[nn]) {
@@ -86,18 +110,24 @@ AddStatus Archive::add(Individual ind, const Eigen::VectorXd& descriptor) {
       second = i;
     }
   }
-  if (scratch_[nn] > threshold_) {
-    append(std::move(ind), descriptor);
+  const double d_nn = scratch_[nn];
+  const double d_second = second >= 0 ? scratch_[second] : 0;
+  const bool competes =
+      d_nn <= threshold_ && !(second >= 0 && d_second < (1 - config_.epsilon) * threshold_);
+  double nov = 0;
+  if (novelty || competes) nov = mean_of_k_smallest(scratch_, -1);
+  if (novelty) *novelty = nov;
+  if (d_nn > threshold_) {
+    append(std::move(ind), descriptor, stretch);
     return AddStatus::kAdded;
   }
-  if (second >= 0 && scratch_[second] < (1 - config_.epsilon) * threshold_) {
-    return AddStatus::kRejected;
-  }
+  if (!competes) return AddStatus::kRejected;
 
-  // compete with the nearest elite on novelty (and fitness when both have one)
-  const double nov = mean_of_k_smallest(scratch_, -1);
-  const Eigen::VectorXd nn_descriptor = descriptors_.row(nn).transpose();
-  const double nov_nn = novelty(nn_descriptor, nn);
+  // compete with the nearest elite on novelty (and fitness when both have one), its novelty
+  // seen from itself
+  Metric::stretched_distances(descriptors_.row(nn), elite_stretch(static_cast<std::size_t>(nn)),
+                              descriptors(), scratch_);
+  const double nov_nn = mean_of_k_smallest(scratch_, nn);
   const double f = ind.fitness, f_nn = elites_[nn].fitness;
   const bool wins = (std::isnan(f) || std::isnan(f_nn))
                         ? nov > nov_nn
@@ -105,6 +135,7 @@ AddStatus Archive::add(Individual ind, const Eigen::VectorXd& descriptor) {
   if (!wins) return AddStatus::kRejected;
   elites_[nn] = std::move(ind);
   descriptors_.row(nn) = descriptor.transpose();
+  elite_stretch_[static_cast<std::size_t>(nn)] = stretch;
   return AddStatus::kReplaced;
 }
 
@@ -113,7 +144,7 @@ std::size_t Archive::refill(RowMatrix descriptors) {
     throw std::invalid_argument("refill needs one descriptor per elite");
   }
   std::vector<Individual> old = std::move(elites_);
-  elites_.clear();
+  clear();
   for (std::size_t i = 0; i < old.size(); ++i) {
     add(std::move(old[i]), descriptors.row(static_cast<Eigen::Index>(i)).transpose());
   }

@@ -10,6 +10,10 @@
 // elites (fewer when the archive holds fewer), the nearest elite's own novelty excluding itself.
 // Every distance is the metric's, seen from the individual being inserted (or, for the nearest
 // elite's novelty, from that elite): the archive never assumes symmetry.
+//
+// Cost: one distance pass from the candidate gives its novelty and its two nearest elites; a
+// candidate that competes costs a second pass, from its nearest elite. The metric's stretch is
+// computed once per candidate and cached per elite until the metric's revision changes.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,8 +38,9 @@ class Archive {
   // metric must outlive the archive (or be replaced with set_metric first)
   Archive(ArchiveConfig config, const Metric* metric, double threshold);
 
-  // tries to insert ind with its descriptor; returns what happened
-  AddStatus add(Individual ind, const Eigen::VectorXd& descriptor);
+  // tries to insert ind with its descriptor; returns what happened. With `novelty`, also the
+  // candidate's novelty in the archive as it was (0 for an empty one), from the same pass
+  AddStatus add(Individual ind, const Eigen::VectorXd& descriptor, double* novelty = nullptr);
 
   // empties the archive and re-adds every elite in slot order with new descriptors (one row per
   // elite, in slot order: the current ones when only the threshold or the metric changed);
@@ -47,7 +52,10 @@ class Archive {
 
   void set_threshold(double l) { threshold_ = l; }
   double threshold() const { return threshold_; }
-  void set_metric(const Metric* metric) { metric_ = metric; }
+  void set_metric(const Metric* metric) {
+    metric_ = metric;
+    elite_stretch_.clear();
+  }
   const Metric& metric() const { return *metric_; }
   const ArchiveConfig& config() const { return config_; }
 
@@ -67,8 +75,12 @@ class Archive {
   void restore(std::vector<Individual> elites, RowMatrix descriptors);
 
  private:
-  void append(Individual&& ind, const Eigen::VectorXd& descriptor);
+  void append(Individual&& ind, const Eigen::VectorXd& descriptor, double stretch);
   double mean_of_k_smallest(Eigen::VectorXd& distances, std::ptrdiff_t exclude) const;
+  // the metric's stretch at an elite, from the cache when the metric has not changed since
+  double elite_stretch(std::size_t slot) const;
+  // drops the cached stretches when the metric's revision moved on
+  void check_stretch_cache() const;
 
   ArchiveConfig config_;
   const Metric* metric_;
@@ -76,6 +88,9 @@ class Archive {
   std::vector<Individual> elites_;
   RowMatrix descriptors_;            // (capacity x dimension); rows past size() unused
   mutable Eigen::VectorXd scratch_;  // distances of the last query
+  // the metric's stretch per slot (NaN: not known), valid for the metric's revision below
+  mutable std::vector<double> elite_stretch_;
+  mutable std::uint64_t stretch_revision_ = 0;
 };
 
 // true when (nov, f) epsilon-dominates (nov_nn, f_nn) by the rule above

@@ -7,10 +7,10 @@ void euclidean_distances(const Eigen::Ref<const Eigen::VectorXd>& from,
   out = (points.rowwise() - from.transpose()).rowwise().norm();
 }
 
-void EuclideanMetric::distances_from(const Eigen::Ref<const Eigen::VectorXd>& from,
-                                     const Eigen::Ref<const RowMatrix>& points,
-                                     Eigen::VectorXd& out) const {
+void Metric::stretched_distances(const Eigen::Ref<const Eigen::VectorXd>& from, double stretch,
+                                 const Eigen::Ref<const RowMatrix>& points, Eigen::VectorXd& out) {
   euclidean_distances(from, points, out);
+  if (stretch != 1.0) out *= stretch;  // exact either way: this only saves the pass
 }
 
 }  // namespace ruda

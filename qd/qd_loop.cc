@@ -116,10 +116,11 @@ void QdLoop::insert(std::vector<Individual> individuals, IterationStats& stats) 
   double nov_sum = 0, nov_max = 0;
   for (std::size_t i = 0; i < individuals.size(); ++i) {
     const Eigen::VectorXd d = descriptors.row(static_cast<Eigen::Index>(i)).transpose();
-    const double nov = archive_.novelty(d);
+    double nov = 0;
+    const AddStatus status = archive_.add(std::move(individuals[i]), d, &nov);
     nov_sum += nov;
     nov_max = std::max(nov_max, nov);
-    switch (archive_.add(std::move(individuals[i]), d)) {
+    switch (status) {
       case AddStatus::kAdded:
         ++stats.added;
         break;

@@ -19,11 +19,13 @@ void RelevanceBuffer::push(const Individual& individual, const Eigen::VectorXd& 
     descriptors_.row(static_cast<Eigen::Index>(next_)) = descriptor.transpose();
   }
   next_ = (next_ + 1) % capacity_;
+  ++revision_;
 }
 
 void RelevanceBuffer::redescribe(const DescriptorSource& source) {
   if (members_.empty()) return;
   descriptors_ = source.describe(pointers_to(members_));
+  ++revision_;
 }
 
 void RelevanceBuffer::restore(std::vector<Individual> members, RowMatrix descriptors,
@@ -36,6 +38,7 @@ void RelevanceBuffer::restore(std::vector<Individual> members, RowMatrix descrip
   members_ = std::move(members);
   descriptors_ = std::move(descriptors);
   next_ = next;
+  ++revision_;
 }
 
 double RelevanceMetric::relevance(const Eigen::Ref<const Eigen::VectorXd>& descriptor) const {
@@ -46,13 +49,6 @@ double RelevanceMetric::relevance(const Eigen::Ref<const Eigen::VectorXd>& descr
   std::nth_element(d.data(), d.data() + (k - 1), d.data() + d.size());
   const double mean = d.head(k).sum() / static_cast<double>(k);
   return 1.0 / std::max(mean, 1e-12);
-}
-
-void RelevanceMetric::distances_from(const Eigen::Ref<const Eigen::VectorXd>& from,
-                                     const Eigen::Ref<const RowMatrix>& points,
-                                     Eigen::VectorXd& out) const {
-  euclidean_distances(from, points, out);
-  out *= relevance(from);
 }
 
 }  // namespace ruda

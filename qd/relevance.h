@@ -9,6 +9,7 @@
 // identical members) is floored at 1e-12 so relevance stays finite.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "qd/descriptor_source.h"
@@ -38,8 +39,12 @@ class RelevanceBuffer {
   // restores a buffer (checkpoints): members, descriptors and the next slot
   void restore(std::vector<Individual> members, RowMatrix descriptors, std::size_t next);
 
+  // counts the changes to the descriptors (pushes, re-descriptions, restores)
+  std::uint64_t revision() const { return revision_; }
+
  private:
   std::size_t capacity_;
+  std::uint64_t revision_ = 0;
   std::size_t next_ = 0;
   std::vector<Individual> members_;
   RowMatrix descriptors_;
@@ -53,12 +58,10 @@ class RelevanceMetric : public Metric {
   // 1 / mean distance to the k nearest members; 1 for an empty buffer
   double relevance(const Eigen::Ref<const Eigen::VectorXd>& descriptor) const;
 
-  void distances_from(const Eigen::Ref<const Eigen::VectorXd>& from,
-                      const Eigen::Ref<const RowMatrix>& points,
-                      Eigen::VectorXd& out) const override;
   double stretch(const Eigen::Ref<const Eigen::VectorXd>& point) const override {
     return relevance(point);
   }
+  std::uint64_t revision() const override { return buffer_.revision(); }
 
  private:
   const RelevanceBuffer& buffer_;

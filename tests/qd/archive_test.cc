@@ -92,12 +92,7 @@ TEST_F(ArchiveTest, WithoutFitnessComparesNoveltyAlone) {
 // distances seen from a point scale with its first coordinate: an asymmetric metric
 class ScaledByFromX : public Metric {
  public:
-  void distances_from(const Eigen::Ref<const Eigen::VectorXd>& from,
-                      const Eigen::Ref<const RowMatrix>& points,
-                      Eigen::VectorXd& out) const override {
-    euclidean_distances(from, points, out);
-    out *= from[0];
-  }
+  double stretch(const Eigen::Ref<const Eigen::VectorXd>& from) const override { return from[0]; }
 };
 
 TEST_F(ArchiveTest, CustomMetricChangesDecisions) {

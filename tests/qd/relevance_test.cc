@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "qd/archive.h"
 #include "qd/rng.h"
 
@@ -67,6 +69,104 @@ TEST(RelevanceMetricTest, ArchiveGrowsDenserNearTheBuffer) {
     far += std::abs(x) > 1.5;
   }
   EXPECT_GT(near, 2 * far);
+}
+
+// the add rule as first written, three full passes per candidate and every relevance computed
+// afresh: the archive's single pass and cached stretches must decide exactly as it does
+struct ReferenceArchive {
+  const Metric& metric;
+  double threshold, epsilon = 0.1;
+  int k = 4;
+  std::vector<Eigen::VectorXd> points;
+  std::vector<std::int64_t> ids;
+
+  double novelty(const Eigen::VectorXd& from, std::ptrdiff_t exclude) const {
+    Eigen::VectorXd d;
+    metric.distances_from(from, rows(), d);
+    if (exclude >= 0) d[exclude] = std::numeric_limits<double>::infinity();
+    const Eigen::Index n = d.size() - (exclude >= 0 ? 1 : 0);
+    if (n <= 0) return 0;
+    const Eigen::Index kk = std::min<Eigen::Index>(k, n);
+    std::nth_element(d.data(), d.data() + (kk - 1), d.data() + d.size());
+    double sum = 0;
+    for (Eigen::Index i = 0; i < kk; ++i) sum += d[i];
+    return sum / kk;
+  }
+  RowMatrix rows() const {
+    RowMatrix r(static_cast<Eigen::Index>(points.size()), 2);
+    for (std::size_t i = 0; i < points.size(); ++i) r.row(i) = points[i].transpose();
+    return r;
+  }
+  AddStatus add(std::int64_t id, const Eigen::VectorXd& p) {
+    if (points.empty()) {
+      points.push_back(p);
+      ids.push_back(id);
+      return AddStatus::kAdded;
+    }
+    Eigen::VectorXd d;
+    metric.distances_from(p, rows(), d);
+    Eigen::Index nn = 0, second = -1;
+    for (Eigen::Index i = 1; i < d.size(); ++i) {
+      if (d[i] < d[nn]) {
+        second = nn;
+        nn = i;
+      } else if (second < 0 || d[i] < d[second]) {
+        second = i;
+      }
+    }
+    if (d[nn] > threshold) {
+      points.push_back(p);
+      ids.push_back(id);
+      return AddStatus::kAdded;
+    }
+    if (second >= 0 && d[second] < (1 - epsilon) * threshold) return AddStatus::kRejected;
+    if (!(novelty(p, -1) > novelty(points[nn], nn))) return AddStatus::kRejected;
+    points[nn] = p;
+    ids[nn] = id;
+    return AddStatus::kReplaced;
+  }
+};
+
+TEST(RelevanceMetricTest, CachedStretchesDecideAsRecomputingEveryRelevance) {
+  RelevanceBuffer buffer(6);
+  RelevanceMetric relevance(buffer, 3);
+  Archive archive({0.1, 4}, &relevance, 0.15);
+  ReferenceArchive reference{relevance, 0.15, 0.1, 4, {}, {}};
+  Rng rng(9);
+  int replaced = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::VectorXd p = Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1));
+    // the buffer moves every 50 candidates: every cached stretch goes stale
+    if (i % 50 == 49) buffer.push(tagged(i), Eigen::Vector2d(rng.uniform(-1, 1), 0));
+    const double novelty_before = archive.novelty(p);
+    double novelty = -1;
+    const AddStatus status = archive.add(tagged(i), p, &novelty);
+    ASSERT_EQ(status, reference.add(i, p)) << "candidate " << i;
+    ASSERT_EQ(novelty, novelty_before) << "candidate " << i;
+    replaced += status == AddStatus::kReplaced;
+  }
+  ASSERT_EQ(archive.size(), reference.points.size());
+  for (std::size_t i = 0; i < archive.size(); ++i) {
+    EXPECT_EQ(archive.elite(i).id, reference.ids[i]);
+    EXPECT_EQ(archive.descriptors().row(i).transpose(), reference.points[i]);
+  }
+  EXPECT_GT(replaced, 10);  // the competition, where the cache is read, was exercised
+}
+
+TEST(RelevanceBufferTest, EveryChangeMovesItsRevision) {
+  RelevanceBuffer buffer(2);
+  std::uint64_t last = buffer.revision();
+  buffer.push(tagged(1), Eigen::Vector2d(0, 0));
+  EXPECT_GT(buffer.revision(), last);
+  last = buffer.revision();
+  Individual member = tagged(2);
+  member.observation = {1, 2};
+  buffer.restore({member}, RowMatrix::Zero(1, 2), 1);
+  EXPECT_GT(buffer.revision(), last);
+  last = buffer.revision();
+  MeanStreamDescriptors source(2, 1);
+  buffer.redescribe(source);
+  EXPECT_GT(buffer.revision(), last);
 }
 
 }  // namespace
