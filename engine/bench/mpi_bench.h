@@ -17,6 +17,9 @@ struct MpiBenchOptions {
   bool json = false;
   std::vector<int> ranks = {1, 2, 3};
   int rounds = 3;
+  // below 3: every episode cut to this, local and MPI alike (see shorten_episodes), so that
+  // evaluations are cheap enough to expose rank 0's cost per evaluation
+  double episode_seconds = 3;
 };
 
 // runs every configuration (local, then mpirun -np R for each R) for o.rounds alternating

@@ -1,5 +1,7 @@
 #include "engine/mpi/make_evaluator.h"
 
+#include <cmath>
+
 #include "engine/batch_evaluator.h"
 #include "engine/episode.h"
 #include "engine/mpi/mpi_session.h"
@@ -13,6 +15,11 @@ std::unique_ptr<Evaluator> make_evaluator(const mjModel* m, const std::string& m
     return make_mpi_evaluator(model_path, mpi_timeout());
   }
   return std::make_unique<BatchEvaluator>(m, threads);
+}
+
+void shorten_episodes(EpisodePlan& plan, double seconds) {
+  if (!(seconds > 0) || seconds >= plan.total_steps * plan.timestep) return;
+  plan.total_steps = std::max(1, static_cast<int>(std::lround(seconds / plan.timestep)));
 }
 
 }  // namespace ruda

@@ -15,6 +15,8 @@
 
 namespace ruda {
 
+struct EpisodePlan;
+
 // what crossing the network has cost so far (since the evaluator was made)
 struct MpiTraffic {
   std::int64_t evaluations = 0;
@@ -23,6 +25,9 @@ struct MpiTraffic {
   // (as they report it), idle polling included: what MPI takes from the simulation
   double coordinator_busy_s = 0;
   double worker_busy_s = 0;
+  // the communication thread's wakings and the result messages it received: what its CPU
+  // time is spent on, besides the results themselves
+  std::int64_t coordinator_wakes = 0, result_messages = 0;
 };
 
 // m is the model loaded from model_path on this process (checked here, used by the local
@@ -32,8 +37,15 @@ std::unique_ptr<Evaluator> make_evaluator(const mjModel* m, const std::string& m
                                           int threads);
 
 // the MPI evaluator over this job's workers (mpi_has_workers()); throws std::runtime_error in a
-// build without MPI
-std::unique_ptr<Evaluator> make_mpi_evaluator(const std::string& model_path, double timeout_s);
+// build without MPI. episode_seconds > 0 shortens every episode (see shorten_episodes), for
+// benchmarks only
+std::unique_ptr<Evaluator> make_mpi_evaluator(const std::string& model_path, double timeout_s,
+                                              double episode_seconds = 0);
+
+// cuts plan's episodes to `seconds` (whole physics steps, at least one): cheap evaluations that
+// expose the per-evaluation cost of distributing them (ruda bench --mpi --episode-seconds). their
+// results are not a run's. seconds <= 0 or >= the plan's episode leaves it as it is
+void shorten_episodes(EpisodePlan& plan, double seconds);
 
 // the traffic of an MPI evaluator so far; nothing for any other evaluator
 std::optional<MpiTraffic> mpi_traffic(const Evaluator& evaluator);

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "engine/util/binary_io.h"
 #include "engine/util/file_read.h"
@@ -15,13 +16,38 @@ namespace {
 static_assert(sizeof(EvaluationResult) == 4592, "EvaluationResult changed: update its encoding");
 #endif
 
-// the first 8 bytes of every message: kind and protocol version ("RUDAPI02": results carry the
-// servos' extremes)
+// the first 8 bytes of every message: kind and protocol version ("RUDAPI03": setup carries the
+// episode's length, chunks the hold time, results their evaluations' wall time)
 constexpr std::uint64_t magic(char kind) {
-  return 0x3230495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
+  return 0x3330495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
 }
 
-void start(BinaryWriter& w, char kind) { w.value(magic(kind)); }
+// BinaryWriter's layout (a value as its bytes, an array after its length), built in one string
+// sized up front and moved out, so that a message is copied once, into place
+class MessageWriter {
+ public:
+  MessageWriter(char kind, std::size_t size) {
+    bytes_.reserve(size);
+    value(magic(kind));
+  }
+  template <typename T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <typename T>
+  void array(const T* data, std::size_t n) {
+    value<std::uint64_t>(n);
+    bytes_.append(reinterpret_cast<const char*>(data), n * sizeof(T));
+  }
+  void text(const std::string& s) { array(s.data(), s.size()); }
+  std::string take() { return std::move(bytes_); }
+
+ private:
+  std::string bytes_;
+};
+
+constexpr std::size_t kHeaderBytes = 64;  // at least a message's magic, counts and numbers
 
 void expect(BinaryReader& r, char kind, const char* name) {
   if (r.value<std::uint64_t>() != magic(kind)) {
@@ -34,18 +60,18 @@ void finish(const BinaryReader& r, const std::string& bytes) {
 }
 
 template <std::size_t N>
-void write_fixed(BinaryWriter& w, const std::array<double, N>& a) {
+void write_fixed(MessageWriter& w, const std::array<double, N>& a) {
   w.array(a.data(), N);
 }
 
+// straight into the array: no vector allocated per field
 template <std::size_t N>
 void read_fixed(BinaryReader& r, std::array<double, N>& a) {
-  const std::vector<double> v = r.vector<double>();
-  if (v.size() != N) r.fail("an array of the wrong length");
-  std::copy(v.begin(), v.end(), a.begin());
+  if (r.value<std::uint64_t>() != N) r.fail("an array of the wrong length");
+  a = r.value<std::array<double, N>>();
 }
 
-void write_pose(BinaryWriter& w, const Pose& p) {
+void write_pose(MessageWriter& w, const Pose& p) {
   for (double x : {p.x, p.y, p.z, p.roll, p.pitch, p.yaw}) w.value(x);
 }
 
@@ -55,7 +81,7 @@ Pose read_pose(BinaryReader& r) {
   return p;
 }
 
-void write_result(BinaryWriter& w, const EvaluationResult& e) {
+void write_result(MessageWriter& w, const EvaluationResult& e) {
   w.value(e.index);
   w.value(static_cast<std::uint8_t>(e.status));
   w.text(e.reason);
@@ -70,8 +96,7 @@ void write_result(BinaryWriter& w, const EvaluationResult& e) {
   w.value(e.mean_contacts);
 }
 
-EvaluationResult read_result(BinaryReader& r) {
-  EvaluationResult e;
+void read_result(BinaryReader& r, EvaluationResult& e) {
   e.index = r.value<std::int64_t>();
   const auto status = r.value<std::uint8_t>();
   if (status > static_cast<std::uint8_t>(Status::kSimulatorError)) r.fail("an unknown status");
@@ -86,7 +111,6 @@ EvaluationResult read_result(BinaryReader& r) {
   e.max_joint_torque = r.value<double>();
   e.steps = r.value<std::int64_t>();
   e.mean_contacts = r.value<double>();
-  return e;
 }
 
 }  // namespace
@@ -97,13 +121,13 @@ std::uint64_t model_file_hash(const std::string& path) {
 }
 
 std::string encode_setup(const SetupMessage& m) {
-  BinaryWriter w;
-  start(w, 'S');
+  MessageWriter w('S', kHeaderBytes + m.model_path.size());
   w.value(m.session);
   w.text(m.model_path);
   w.value(m.model_hash);
   w.value(m.timestep);
-  return w.bytes();
+  w.value(m.episode_seconds);
+  return w.take();
 }
 
 SetupMessage decode_setup(const std::string& bytes, const std::string& source) {
@@ -114,18 +138,18 @@ SetupMessage decode_setup(const std::string& bytes, const std::string& source) {
   m.model_path = r.text();
   m.model_hash = r.value<std::uint64_t>();
   m.timestep = r.value<double>();
+  m.episode_seconds = r.value<double>();
   finish(r, bytes);
   return m;
 }
 
 std::string encode_ready(const ReadyMessage& m) {
-  BinaryWriter w;
-  start(w, 'R');
+  MessageWriter w('R', kHeaderBytes + m.host.size() + m.error.size());
   w.value(m.session);
   w.value(m.threads);
   w.text(m.host);
   w.text(m.error);
-  return w.bytes();
+  return w.take();
 }
 
 ReadyMessage decode_ready(const std::string& bytes, const std::string& source) {
@@ -141,15 +165,17 @@ ReadyMessage decode_ready(const std::string& bytes, const std::string& source) {
 }
 
 std::string encode_chunk(std::uint64_t session, std::uint64_t batch, std::int64_t first_index,
-                         std::span<const Genome> genomes) {
-  BinaryWriter w;
-  start(w, 'C');
+                         double hold_s, std::span<const Genome> genomes) {
+  std::size_t size = kHeaderBytes;
+  for (const Genome& g : genomes) size += sizeof(std::uint64_t) + g.size() * sizeof(double);
+  MessageWriter w('C', size);
   w.value(session);
   w.value(batch);
   w.value(first_index);
+  w.value(hold_s);
   w.value<std::uint64_t>(genomes.size());
-  for (const Genome& g : genomes) w.vector(g);
-  return w.bytes();
+  for (const Genome& g : genomes) w.array(g.data(), g.size());
+  return w.take();
 }
 
 ChunkMessage decode_chunk(const std::string& bytes, const std::string& source) {
@@ -159,6 +185,7 @@ ChunkMessage decode_chunk(const std::string& bytes, const std::string& source) {
   m.session = r.value<std::uint64_t>();
   m.batch = r.value<std::uint64_t>();
   m.first_index = r.value<std::int64_t>();
+  m.hold_s = r.value<double>();
   const auto n = r.value<std::uint64_t>();
   // each genome takes at least its length's 8 bytes: a bound before anything is allocated
   if (n > (bytes.size() - r.position()) / 8) r.fail("more genomes than bytes");
@@ -169,29 +196,40 @@ ChunkMessage decode_chunk(const std::string& bytes, const std::string& source) {
 }
 
 std::string encode_results(std::uint64_t session, std::uint64_t batch, double busy_s,
-                           std::span<const EvaluationResult> results) {
-  BinaryWriter w;
-  start(w, 'E');
+                           double evaluation_s, std::span<const EvaluationResult> results) {
+  std::size_t size = kHeaderBytes;
+  for (const EvaluationResult& e : results) size += sizeof e + e.reason.size();  // > its bytes
+  MessageWriter w('E', size);
   w.value(session);
   w.value(batch);
   w.value(busy_s);
+  w.value(evaluation_s);
   w.value<std::uint64_t>(results.size());
   for (const EvaluationResult& e : results) write_result(w, e);
-  return w.bytes();
+  return w.take();
 }
 
 ResultsMessage decode_results(const std::string& bytes, const std::string& source) {
+  ResultsMessage m;
+  decode_results_into(bytes, source, m);
+  return m;
+}
+
+void decode_results_into(const std::string& bytes, const std::string& source, ResultsMessage& m) {
   BinaryReader r(bytes, source, "MPI message");
   expect(r, 'E', "results");
-  ResultsMessage m;
   m.session = r.value<std::uint64_t>();
   m.batch = r.value<std::uint64_t>();
   m.busy_s = r.value<double>();
+  m.evaluation_s = r.value<double>();
   const auto n = r.value<std::uint64_t>();
-  // no reserve: a result is 4.5 KB, so a count read from damaged bytes must not size memory
-  for (std::uint64_t i = 0; i < n; ++i) m.results.push_back(read_result(r));
+  // each result holds at least its streams' bytes: a bound before anything is allocated
+  if (n > (bytes.size() - r.position()) / sizeof(EvaluationResult::streams)) {
+    r.fail("more results than bytes");
+  }
+  m.results.reserve(m.results.size() + n);
+  for (std::uint64_t i = 0; i < n; ++i) read_result(r, m.results.emplace_back());
   finish(r, bytes);
-  return m;
 }
 
 }  // namespace ruda

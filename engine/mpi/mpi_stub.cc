@@ -27,7 +27,7 @@ void mpi_abort(int code) { std::exit(code); }
 
 void serve_mpi_worker(int) { throw std::runtime_error(std::string("MPI workers: ") + kMpiMissing); }
 
-std::unique_ptr<Evaluator> make_mpi_evaluator(const std::string&, double) {
+std::unique_ptr<Evaluator> make_mpi_evaluator(const std::string&, double, double) {
   throw std::runtime_error(std::string("distributed evaluation: ") + kMpiMissing);
 }
 

@@ -9,11 +9,12 @@
 #include <thread>
 
 #include "engine/episode.h"
+#include "engine/mpi/make_evaluator.h"
 #include "engine/mpi/mpi_channel.h"
 #include "engine/mpi/mpi_messages.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
-#include "engine/result_queue.h"
+#include "engine/util/elapsed.h"
 
 namespace ruda {
 namespace {
@@ -21,6 +22,11 @@ namespace {
 struct WorkItem {
   std::int64_t index = 0;
   Genome genome;
+};
+
+struct Finished {
+  EvaluationResult result;
+  double seconds = 0;  // the episode's wall time
 };
 
 // the OpenMP team of one session: threads take genomes as they come and push results
@@ -38,8 +44,21 @@ class SimulationTeam {
   SimulationTeam(const SimulationTeam&) = delete;
   SimulationTeam& operator=(const SimulationTeam&) = delete;
 
-  void add(WorkItem&& item) { work_.enqueue(std::move(item)); }
-  ResultQueue& results() { return results_; }
+  void add(WorkItem&& item) {
+    added_.fetch_add(1);
+    work_.enqueue(std::move(item));
+  }
+  // genomes given that no thread has taken yet
+  std::int64_t unstarted() const { return added_.load() - started_.load(); }
+  // whether a thread waits for a genome (or is about to take one)
+  bool thread_idle() const { return started_.load() - finished_.load() < threads_; }
+  // moves what the threads have finished into out (appended)
+  void collect(std::vector<Finished>& out) {
+    Finished f;
+    while (results_.try_dequeue(f)) out.push_back(std::move(f));
+  }
+  // returns when a thread has finished with no genome left to take, or after timeout
+  void wait_for_idle(std::chrono::microseconds timeout) { idle_.wait(timeout.count()); }
   int threads() const { return threads_; }
 
  private:
@@ -51,7 +70,14 @@ class SimulationTeam {
       while (!stop_.load()) {
         // a timed wait, so that a stop is seen within 10 ms by an idle thread
         if (!work_.wait_dequeue_timed(item, std::chrono::milliseconds(10))) continue;
-        results_.push(run_episode(model_.get(), plan_, d, item.genome, item.index));
+        started_.fetch_add(1);
+        const auto start = std::chrono::steady_clock::now();
+        Finished f{run_episode(model_.get(), plan_, d, item.genome, item.index), 0};
+        f.seconds = seconds_since(start);
+        results_.enqueue(std::move(f));
+        finished_.fetch_add(1);
+        // this thread will wait for genomes: rank 0 must hear of its results now
+        if (unstarted() <= 0) idle_.signal();
       }
     }
   }
@@ -61,10 +87,14 @@ class SimulationTeam {
   int threads_;
   std::vector<DataPtr> data_;
   moodycamel::BlockingConcurrentQueue<WorkItem> work_;
-  ResultQueue results_;
+  moodycamel::ConcurrentQueue<Finished> results_;
+  std::atomic<std::int64_t> added_{0}, started_{0}, finished_{0};
+  moodycamel::LightweightSemaphore idle_{0, 0};  // no spinning: the waiter is the MPI thread
   std::atomic<bool> stop_{false};
   std::thread runner_;
 };
+
+constexpr std::chrono::microseconds kIdleLook{1000};
 
 class Worker {
  public:
@@ -72,41 +102,49 @@ class Worker {
       : threads_(threads > 0 ? threads : omp_get_max_threads()),
         name_("MPI rank " + std::to_string(mpi_world().rank)) {}
 
-  // MPI cannot wake a thread without spinning, so this one polls, and each waking costs ~10 us
-  // of CPU. while its threads have genomes it wakes when a result is finished (then looks for
-  // more genomes at once) or after 20 ms: rank 0 keeps a genome queued behind each thread, so a
-  // refill that waits for the next result leaves a thread idle for microseconds at most. with
-  // nothing to do it looks every millisecond, so that a new batch starts at once
+  // MPI cannot wake a thread without spinning, so this one polls, and each waking costs ~10-40
+  // us of CPU. while its threads have genomes it wakes every hold time rank 0 sets (sending
+  // what they finished meanwhile as one message, and taking new genomes), and at once when a
+  // thread runs out of genomes (rank 0 must then hear of it: the batch ends, or it needs more);
+  // rank 0 queues enough genomes to last meanwhile. with a thread idle it looks every
+  // millisecond, so that new genomes (a new batch) start at once
   void serve() {
+    IncomingMessage m;
     for (;;) {
-      if (team_) {
-        forward_results(outstanding_ > 0 ? std::chrono::milliseconds(20)
-                                         : std::chrono::milliseconds(1));
+      if (team_ && outstanding_ > 0) {
+        // a thread without work: more genomes may come at any moment, so look often
+        team_->wait_for_idle(team_->thread_idle() ? kIdleLook : hold_);
+        forward_results();
       } else {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(kIdleLook);
       }
       channel_.poll_sends();
-      std::optional<IncomingMessage> m = channel_.receive(0);
-      if (m && m->tag == kShutdownTag) {
-        // rank 0 has every result, so every send is done; MPI frees their requests here
-        channel_.poll_sends();
-        return;
+      while (channel_.receive(m, 0)) {
+        if (m.tag == kShutdownTag) {
+          // rank 0 has every result, so every send is done; MPI frees their requests here
+          channel_.poll_sends();
+          return;
+        }
+        handle(m);
       }
-      if (m) handle(*m);
     }
   }
 
  private:
-  // sends what the team has finished, waiting up to `wait` for a first result
-  void forward_results(std::chrono::milliseconds wait) {
-    std::optional<EvaluationResult> r = team_->results().pop(wait);
-    if (!r) return;
-    std::vector<EvaluationResult> done;
-    done.push_back(std::move(*r));
-    while ((r = team_->results().try_pop())) done.push_back(std::move(*r));
-    outstanding_ -= static_cast<std::int64_t>(done.size());
+  // sends what the team has finished since the last call, if anything, as one message
+  void forward_results() {
+    finished_.clear();
+    team_->collect(finished_);
+    if (finished_.empty()) return;
+    done_.clear();
+    double evaluation_s = 0;
+    for (Finished& f : finished_) {
+      done_.push_back(std::move(f.result));
+      evaluation_s += f.seconds;
+    }
+    outstanding_ -= static_cast<std::int64_t>(done_.size());
     const double busy_s = thread_cpu_seconds() - session_cpu_s_;
-    channel_.send(0, kResultsTag, encode_results(session_, batch_, busy_s, done));
+    channel_.send(0, kResultsTag, encode_results(session_, batch_, busy_s, evaluation_s, done_));
   }
 
   void handle(const IncomingMessage& m) {
@@ -122,6 +160,8 @@ class Worker {
         throw std::runtime_error(name_ + ": a new batch while the last one is unfinished");
       }
       batch_ = c.batch;
+      hold_ = std::chrono::microseconds(
+          std::clamp<std::int64_t>(std::llround(1e6 * c.hold_s), 100, 100000));
       outstanding_ += static_cast<std::int64_t>(c.genomes.size());
       for (std::size_t i = 0; i < c.genomes.size(); ++i) {
         team_->add({c.first_index + static_cast<std::int64_t>(i), std::move(c.genomes[i])});
@@ -144,6 +184,7 @@ class Worker {
       }
       ModelPtr model = load_model(s.model_path);
       EpisodePlan plan = make_episode_plan(model.get(), s.timestep);
+      shorten_episodes(plan, s.episode_seconds);
       team_ = std::make_unique<SimulationTeam>(std::move(model), std::move(plan), threads_);
     } catch (const std::exception& e) {
       reply.error = e.what();
@@ -157,7 +198,10 @@ class Worker {
   std::unique_ptr<SimulationTeam> team_;
   std::uint64_t session_ = 0, batch_ = 0;
   std::int64_t outstanding_ = 0;
-  double session_cpu_s_ = 0;  // this thread's CPU time when the session began
+  std::chrono::microseconds hold_{2000};  // rank 0's, from its last chunk
+  double session_cpu_s_ = 0;              // this thread's CPU time when the session began
+  std::vector<Finished> finished_;        // reused, like done_, so that a message allocates less
+  std::vector<EvaluationResult> done_;
 };
 
 }  // namespace

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # ruda under mpirun on one machine (oversubscribed): usage mpi_test.sh RUDA equal|faults|sweep
 #   equal   3 ranks give the local run's results, byte for byte; commands that do not use MPI
-#           refuse under it
+#           refuse under it; bench --mpi on 1-step episodes (where rank 0 queues many genomes per
+#           worker and workers gather many results per message) gives the local results too, and
+#           reports rank 0's CPU per evaluation and the ceiling it implies
 #   faults  a worker killed mid-run ends the job within a bounded time, naming the rank, and
 #           --resume with 2 ranks finishes identically; a stopped (unresponsive) worker is found
 #           by --mpi-timeout, named, and --resume without MPI finishes identically
@@ -88,7 +90,32 @@ equal)
   fi
   grep -q "ruda eval does not use MPI" "$work/eval.log"
   [ "$(grep -c 'ruda: error' "$work/eval.log")" -eq 1 ] || { cat "$work/eval.log"; exit 1; }
-  echo "3 ranks: identical to the local run; ruda eval refused under mpirun"
+
+  "$ruda" bench --mpi --ranks 3 --rounds 1 --threads 2 --seconds 0.5 --episode-seconds 0.005 \
+    --json > "$work/bench.json" 2> "$work/bench.log" || { cat "$work/bench.log"; exit 1; }
+  rank0=$(python3 - "$work/bench.json" <<'PY'
+import json, sys
+report = json.load(open(sys.argv[1]))
+assert report["episode_seconds"] == 0.005, report["episode_seconds"]
+local, mpi = report["rows"]
+assert mpi["ranks"] == 3 and local["ranks"] == 0
+for key in ("evals_per_s", "rank0_us_per_evaluation", "rank0_ceiling_evals_per_s",
+            "coordinator_us_per_eval", "caller_us_per_eval", "worker_us_per_eval"):
+    assert mpi[key] > 0, key
+assert abs(mpi["rank0_ceiling_evals_per_s"] * mpi["rank0_us_per_evaluation"] - 1e6) < 1
+# the whole process's CPU holds the communication thread's (read at other moments: a margin)
+assert mpi["rank0_us_per_evaluation"] >= 0.9 * mpi["coordinator_us_per_eval"]
+assert local["identical_to_local"] and mpi["identical_to_local"], "MPI results differ"
+print("%.1f" % mpi["rank0_us_per_evaluation"])
+PY
+  ) || { cat "$work/bench.json"; exit 1; }
+  if "$ruda" bench --episode-seconds 0.1 --seconds 0.1 > "$work/short.log" 2>&1; then
+    echo "--episode-seconds was taken without --mpi"
+    exit 1
+  fi
+  grep -q "episode-seconds is for --mpi only" "$work/short.log"
+  echo "3 ranks: identical to the local run; ruda eval refused under mpirun; bench --mpi on" \
+    "1-step episodes identical to local, rank 0 at $rank0 us/evaluation"
   ;;
 faults)
   sed -i 's/"iterations": 10/"iterations": 24/' "$work/config.json"
