@@ -28,7 +28,28 @@ RowMatrix observation_rows(const std::vector<const Individual*>& individuals) {
 
 RowMatrix LearnedDescriptors::describe(const std::vector<const Individual*>& individuals) const {
   if (individuals.empty()) return RowMatrix(0, dimension());
-  return encoder_->encode(observation_rows(individuals));
+  if (!encoder_->encodes_rows_independently()) {
+    return encoder_->encode(observation_rows(individuals));
+  }
+  // only the individuals this encoder has not described yet are encoded: the rest keep the
+  // bits encoding would give them again
+  const std::uint64_t revision = encoder_->revision();
+  std::vector<const Individual*> fresh;
+  for (const Individual* i : individuals) {
+    if (i->cached_latent_revision != revision) fresh.push_back(i);
+  }
+  if (!fresh.empty()) {
+    const RowMatrix latents = encoder_->encode(observation_rows(fresh));
+    for (std::size_t r = 0; r < fresh.size(); ++r) {
+      fresh[r]->cached_latent = latents.row(static_cast<Eigen::Index>(r)).transpose();
+      fresh[r]->cached_latent_revision = revision;
+    }
+  }
+  RowMatrix out(static_cast<Eigen::Index>(individuals.size()), dimension());
+  for (std::size_t r = 0; r < individuals.size(); ++r) {
+    out.row(static_cast<Eigen::Index>(r)) = individuals[r]->cached_latent.transpose();
+  }
+  return out;
 }
 
 TrainingReport LearnedDescriptors::learn(const std::vector<const Individual*>& individuals,

@@ -41,7 +41,10 @@ std::vector<const Individual*> pointers_to(const std::vector<Individual>& indivi
 // the observations of individuals as rows (n x observation size)
 RowMatrix observation_rows(const std::vector<const Individual*>& individuals);
 
-// AURORA and RUDA: an encoder's latent code of the observation
+// AURORA and RUDA: an encoder's latent code of the observation. With an encoder that encodes
+// rows independently, each individual keeps the latent it was given (Individual::cached_latent)
+// until the encoder changes, so the container is encoded once per encoder, not once per
+// description; describe writes those caches and so is called from one thread at a time
 class LearnedDescriptors : public DescriptorSource {
  public:
   explicit LearnedDescriptors(std::unique_ptr<Encoder> encoder) : encoder_(std::move(encoder)) {}

@@ -1,5 +1,7 @@
 #include "qd/encoder.h"
 
+#include <atomic>
+
 namespace ruda {
 
 void FeatureScaling::fit(const RowMatrix& rows, double offset) {
@@ -8,6 +10,11 @@ void FeatureScaling::fit(const RowMatrix& rows, double offset) {
   Eigen::VectorXd var = (rows.rowwise() - mean.transpose()).colwise().squaredNorm().transpose() / n;
   const Eigen::ArrayXd spread = var.array().sqrt() + offset;
   scale = (spread > 0).select(spread.inverse(), 1.0).matrix();
+}
+
+std::uint64_t Encoder::next_revision() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
 }
 
 RowMatrix FeatureScaling::apply(const RowMatrix& rows) const {

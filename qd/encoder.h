@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 
 #include "qd/rng.h"
@@ -42,6 +43,21 @@ class Encoder {
   virtual RowMatrix encode(const RowMatrix& observations) const = 0;
   // the reconstruction MSE of observations in normalised units
   virtual double reconstruction_loss(const RowMatrix& observations) const = 0;
+  // true when encode gives each row the same bits whatever the other rows of the call and its
+  // place among them: a descriptor source may then keep an individual's latent
+  virtual bool encodes_rows_independently() const { return false; }
+
+  // new, over the whole process, whenever encode may give other values: at construction, at
+  // every training and every restored state
+  std::uint64_t revision() const { return revision_; }
+
+ protected:
+  // every change to what encode computes calls this
+  void weights_changed() { revision_ = next_revision(); }
+
+ private:
+  static std::uint64_t next_revision();
+  std::uint64_t revision_ = next_revision();
 };
 
 }  // namespace ruda

@@ -32,6 +32,7 @@ TrainingReport PcaEncoder::train(const RowMatrix& x, Rng&) {
   const int k = std::min<int>(config_.components, static_cast<int>(svd.matrixV().cols()));
   basis_ = Eigen::MatrixXd::Zero(input_dimension_, config_.components);
   basis_.leftCols(k) = svd.matrixV().leftCols(k);
+  weights_changed();
   TrainingReport r;
   r.rows = static_cast<int>(x.rows());
   r.epochs = 1;

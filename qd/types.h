@@ -33,6 +33,10 @@ struct Individual {
   Eigen::VectorXd hand_descriptor;  // the task's hand-coded descriptor (may be empty)
   double fitness = kNoFitness;
   std::int64_t id = -1;  // unique over the run: order of creation
+  // the latent a learned source last gave this individual and the encoder revision it came
+  // from (0: none); a cache that travels with the individual, never saved (descriptor_source.h)
+  mutable Eigen::VectorXd cached_latent;
+  mutable std::uint64_t cached_latent_revision = 0;
 };
 
 }  // namespace ruda
