@@ -7,6 +7,8 @@
 // with C = 18 streams, L = 30 samples, F = 128 filters, k = 3, H = 256, Z = 10 for the hexapod.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -24,11 +26,22 @@ struct AutoEncoderShape {
   int latent = 10;
 };
 
-// activations of one forward pass: acts[0] is the input, acts[i + 1] layer i's output
+// activations of one forward pass: acts[0] is the input, acts[i + 1] layer i's output; the
+// layers' scratch; the gradient flowing back. Kept from one step to the next, so that a step
+// allocates nothing once the buffers have their sizes
 template <typename S>
 struct Workspace {
   std::vector<Mat<S>> acts;
+  std::vector<LayerScratch<S>> scratch;
   Mat<S> grad, next_grad;
+  GemmBuffers<S> buffers;  // the layers' products' packing buffers
+};
+
+// seconds each layer spent in its forward and backward passes, and other_s the caller's own,
+// added to when profiling
+struct LayerTimes {
+  std::vector<double> forward_s, backward_s;
+  double other_s = 0;
 };
 
 template <typename S>
@@ -44,23 +57,50 @@ class Sequential {
   const Layer<S>& layer(std::size_t i) const { return *layers_[i]; }
   std::size_t offset(std::size_t i) const { return offsets_[i]; }
 
+  // gives ws one activation per layer boundary and one scratch per layer, the scratch pointing
+  // at ws's product buffers
+  void prepare(Workspace<S>& ws) const {
+    ws.acts.resize(layers_.size() + 1);
+    ws.scratch.resize(layers_.size());
+    for (LayerScratch<S>& s : ws.scratch) s.buffers = &ws.buffers;
+  }
+
   // runs layers [first, last) on x; ws.acts[first] = x ... ws.acts[last] = the output
   void forward(const S* params, const Mat<S>& x, Workspace<S>& ws, std::size_t first = 0,
                std::size_t last = ~std::size_t{0}) const {
-    last = std::min(last, layers_.size());
-    ws.acts.resize(layers_.size() + 1);
+    prepare(ws);
     ws.acts[first] = x;
-    for (std::size_t i = first; i < last; ++i)
-      layers_[i]->forward(params + offsets_[i], ws.acts[i], ws.acts[i + 1]);
+    run_forward(params, ws, first, last);
+  }
+  // the same on the input already in ws.acts[first] (ws prepared, and not copied or moved
+  // since); times, when given, gets each layer's seconds added
+  void run_forward(const S* params, Workspace<S>& ws, std::size_t first, std::size_t last,
+                   LayerTimes* times = nullptr) const {
+    last = std::min(last, layers_.size());
+    for (std::size_t i = first; i < last; ++i) {
+      timed(times ? &times->forward_s[i] : nullptr, [&] {
+        layers_[i]->forward(params + offsets_[i], ws.acts[i], ws.acts[i + 1], ws.scratch[i]);
+      });
+    }
   }
 
   // back-propagates dL/d(output) through every layer after a full forward pass; adds the
   // parameter gradients to grads
   void backward(const S* params, const Mat<S>& doutput, Workspace<S>& ws, S* grads) const {
     ws.grad = doutput;
+    run_backward(params, ws, grads);
+  }
+  // the same with dL/d(output) already in ws.grad. zero_grads: sets the gradients instead, each
+  // layer's slice zeroed just before the layer writes it (while it is about to be in cache)
+  void run_backward(const S* params, Workspace<S>& ws, S* grads, bool zero_grads = false,
+                    LayerTimes* times = nullptr) const {
     for (std::size_t i = layers_.size(); i-- > 0;) {
-      layers_[i]->backward(params + offsets_[i], ws.acts[i], ws.acts[i + 1], ws.grad,
-                           grads + offsets_[i], i > 0 ? &ws.next_grad : nullptr);
+      timed(times ? &times->backward_s[i] : nullptr, [&] {
+        S* g = grads + offsets_[i];
+        if (zero_grads) std::fill(g, g + layers_[i]->parameter_count(), S(0));
+        layers_[i]->backward(params + offsets_[i], ws.acts[i], ws.acts[i + 1], ws.grad, g,
+                             i > 0 ? &ws.next_grad : nullptr, ws.scratch[i]);
+      });
       if (i > 0) std::swap(ws.grad, ws.next_grad);
     }
   }
@@ -77,6 +117,14 @@ class Sequential {
   }
 
  private:
+  template <typename F>
+  static void timed(double* seconds, F&& f) {
+    if (!seconds) return f();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    *seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
   std::vector<std::unique_ptr<Layer<S>>> layers_;
   std::vector<std::size_t> offsets_;
   std::size_t parameter_count_ = 0;

@@ -12,6 +12,28 @@ namespace ruda {
 namespace {
 
 constexpr std::size_t kEncodeChunk = 64;  // samples per parallel chunk when encoding
+// parameters per parallel block of the gradient sum and the update: a block of each of the
+// lanes' gradients and Adam's vectors stays in cache
+constexpr Eigen::Index kUpdateBlock = 16384;
+
+// seconds from one lap to the next; reads the clock only when on (profiling)
+class Clock {
+ public:
+  explicit Clock(bool on) : on_(on) {
+    if (on_) last_ = std::chrono::steady_clock::now();
+  }
+  double lap() {
+    if (!on_) return 0;
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 // Fisher-Yates with the run's generator
 void shuffle(std::vector<Eigen::Index>& v, Rng& rng) {
@@ -35,6 +57,11 @@ ConvAutoEncoder::ConvAutoEncoder(AutoEncoderConfig config, Rng& rng)
   adam_m_ = Eigen::VectorXf::Zero(params_.size());
   adam_v_ = Eigen::VectorXf::Zero(params_.size());
   lane_grads_.assign(config.lanes, Eigen::VectorXf::Zero(params_.size()));
+  lane_workspaces_.resize(config.lanes);
+  packed_.resize(net_.size());
+  for (std::size_t i = 0; i < net_.size(); ++i) {
+    if (net_.layer(i).packs_weights()) packing_layers_.push_back(i);
+  }
 }
 
 void ConvAutoEncoder::set_state(State s) {
@@ -48,79 +75,139 @@ void ConvAutoEncoder::set_state(State s) {
   adam_v_ = std::move(s.adam_v);
   adam_t_ = s.adam_t;
   scaling_ = std::move(s.scaling);
+  weights_changed();
 }
 
-ConvAutoEncoder::Mat ConvAutoEncoder::columns(const RowMatrix& scaled,
-                                              const std::vector<Eigen::Index>& rows,
-                                              std::size_t begin, std::size_t end) const {
-  Mat x(scaled.cols(), static_cast<Eigen::Index>(end - begin));
-  for (std::size_t i = begin; i < end; ++i) {
-    x.col(static_cast<Eigen::Index>(i - begin)) = scaled.row(rows[i]).transpose().cast<float>();
+void ConvAutoEncoder::columns(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
+                              std::size_t begin, std::size_t end, Eigen::Index width, Mat& x) {
+  const auto n = static_cast<Eigen::Index>(end - begin);
+  x.resize(scaled.cols(), std::max(width, n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x.col(i) = scaled.row(rows[begin + static_cast<std::size_t>(i)]).transpose().cast<float>();
   }
-  return x;
+  x.rightCols(x.cols() - n).setZero();
 }
 
 double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::Index>& order,
-                             std::size_t begin, std::size_t end) {
+                             std::size_t begin, std::size_t end, nn::TrainingProfile* profile) {
   const std::size_t n = end - begin;
   const int lanes = config_.lanes;
   const float grad_scale = 2.0f / static_cast<float>(n * input_dimension());
   std::vector<double> lane_sse(lanes, 0.0);
+  const std::size_t layers = net_.size();
 
+  // the weights packed once for the lanes' products (as wide as the first lane), then the
   // gradients of fixed slices, in parallel
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (int lane = 0; lane < lanes; ++lane) {
-    const std::size_t lo = begin + n * lane / lanes, hi = begin + n * (lane + 1) / lanes;
-    lane_grads_[lane].setZero();
-    if (lo == hi) continue;
-    nn::Workspace<float> ws;
-    Mat x = columns(scaled, order, lo, hi);
-    net_.forward(params_.data(), x, ws);
-    Mat diff = ws.acts.back() - x;
-    lane_sse[lane] = diff.cast<double>().squaredNorm();
-    net_.backward(params_.data(), diff * grad_scale, ws, lane_grads_[lane].data());
+  const auto width = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(n / lanes));
+  for (nn::Workspace<float>& ws : lane_workspaces_) {
+    net_.prepare(ws);  // again: the pointers into this object do not survive copying it
+    for (std::size_t i : packing_layers_) ws.scratch[i].packed = &packed_[i];
   }
+  Clock clock(profile != nullptr);
+#pragma omp parallel num_threads(threads_)
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t k = 0; k < packing_layers_.size(); ++k) {
+      const std::size_t i = packing_layers_[k];
+      net_.layer(i).pack_weights(params_.data() + net_.offset(i), width, packed_[i]);
+    }
+#pragma omp master
+    if (profile) profile->packing_s += clock.lap();
+#pragma omp for schedule(static)
+    for (int lane = 0; lane < lanes; ++lane) {
+      const std::size_t lo = begin + n * lane / lanes, hi = begin + n * (lane + 1) / lanes;
+      if (lo == hi) {
+        lane_grads_[lane].setZero();
+        continue;
+      }
+      nn::Workspace<float>& ws = lane_workspaces_[lane];
+      nn::LayerTimes* times = profile ? &lane_times_[lane] : nullptr;
+      Clock own(times != nullptr);
+      columns(scaled, order, lo, hi, 0, ws.acts[0]);
+      if (times) times->other_s += own.lap();
+      net_.run_forward(params_.data(), ws, 0, layers, times);
+      if (times) own.lap();
+      ws.grad = ws.acts[layers] - ws.acts[0];
+      lane_sse[lane] = ws.grad.cast<double>().squaredNorm();
+      ws.grad *= grad_scale;
+      if (times) times->other_s += own.lap();
+      net_.run_backward(params_.data(), ws, lane_grads_[lane].data(), true, times);
+    }
+  }
+  if (profile) profile->lanes_s += clock.lap();
 
-  // summed in lane order; then Adam
-  for (int lane = 1; lane < lanes; ++lane) lane_grads_[0] += lane_grads_[lane];
-  const Eigen::VectorXf& g = lane_grads_[0];
-  ++adam_t_;
-  const float b1 = static_cast<float>(config_.beta1), b2 = static_cast<float>(config_.beta2);
-  adam_m_ = b1 * adam_m_ + (1 - b1) * g;
-  adam_v_ = b2 * adam_v_ + (1 - b2) * g.cwiseProduct(g);
-  const double c1 = 1 - std::pow(config_.beta1, static_cast<double>(adam_t_));
-  const double c2 = 1 - std::pow(config_.beta2, static_cast<double>(adam_t_));
-  const float lr = static_cast<float>(config_.learning_rate * std::sqrt(c2) / c1);
-  const float eps = static_cast<float>(config_.adam_epsilon * std::sqrt(c2));
-  params_.array() -= lr * adam_m_.array() / (adam_v_.array().sqrt() + eps);
+  sum_lane_gradients();
+  if (profile) profile->gradient_sum_s += clock.lap();
+  adam_update();
+  if (profile) profile->optimiser_s += clock.lap();
 
   double sse = 0;
   for (double s : lane_sse) sse += s;
   return sse;
 }
 
-double ConvAutoEncoder::loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows) const {
+void ConvAutoEncoder::sum_lane_gradients() {
+  const auto size = params_.size();
+  const Eigen::Index blocks = (size + kUpdateBlock - 1) / kUpdateBlock;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index lo = b * kUpdateBlock, len = std::min(size - lo, kUpdateBlock);
+    auto g = lane_grads_[0].segment(lo, len);
+    for (std::size_t lane = 1; lane < lane_grads_.size(); ++lane) {
+      g += lane_grads_[lane].segment(lo, len);
+    }
+  }
+}
+
+void ConvAutoEncoder::adam_update() {
+  ++adam_t_;
+  const float b1 = static_cast<float>(config_.beta1), b2 = static_cast<float>(config_.beta2);
+  const double c1 = 1 - std::pow(config_.beta1, static_cast<double>(adam_t_));
+  const double c2 = 1 - std::pow(config_.beta2, static_cast<double>(adam_t_));
+  const float lr = static_cast<float>(config_.learning_rate * std::sqrt(c2) / c1);
+  const float eps = static_cast<float>(config_.adam_epsilon * std::sqrt(c2));
+  const auto size = params_.size();
+  const Eigen::Index blocks = (size + kUpdateBlock - 1) / kUpdateBlock;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index lo = b * kUpdateBlock, len = std::min(size - lo, kUpdateBlock);
+    const auto g = lane_grads_[0].segment(lo, len);
+    auto m = adam_m_.segment(lo, len);
+    auto v = adam_v_.segment(lo, len);
+    m = b1 * m + (1 - b1) * g;
+    v = b2 * v + (1 - b2) * g.cwiseProduct(g);
+    params_.segment(lo, len).array() -= lr * m.array() / (v.array().sqrt() + eps);
+  }
+}
+
+double ConvAutoEncoder::loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
+                             Workspaces& workspaces) const {
   const std::size_t chunks = (rows.size() + kEncodeChunk - 1) / kEncodeChunk;
   std::vector<double> sse(chunks, 0.0);
+  workspaces.resize(threads_);
+  for (nn::Workspace<float>& ws : workspaces) net_.prepare(ws);
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     const std::size_t lo = c * kEncodeChunk, hi = std::min(rows.size(), lo + kEncodeChunk);
-    nn::Workspace<float> ws;
-    Mat x = columns(scaled, rows, lo, hi);
-    net_.forward(params_.data(), x, ws);
-    sse[c] = (ws.acts.back() - x).cast<double>().squaredNorm();
+    nn::Workspace<float>& ws = workspaces[omp_get_thread_num()];
+    columns(scaled, rows, lo, hi, 0, ws.acts[0]);
+    net_.run_forward(params_.data(), ws, 0, net_.size());
+    sse[c] = (ws.acts.back() - ws.acts[0]).cast<double>().squaredNorm();
   }
   double total = 0;
   for (double s : sse) total += s;
   return total / (static_cast<double>(rows.size()) * input_dimension());
 }
 
-TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng) {
+TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng,
+                                      nn::TrainingProfile* profile) {
   auto t0 = std::chrono::steady_clock::now();
   if (observations.cols() != input_dimension()) {
     throw std::invalid_argument("observation of the wrong size for the auto-encoder");
   }
   if (observations.rows() < 2) throw std::invalid_argument("training needs two observations");
+  if (profile) start_profile(*profile);
+  weights_changed();
   scaling_.fit(observations);
   const RowMatrix scaled = scaling_.apply(observations);
   const auto n = static_cast<std::size_t>(observations.rows());
@@ -146,10 +233,13 @@ TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng) {
 
     double sse = 0;
     for (std::size_t b = 0; b < order.size(); b += config_.batch_size) {
-      sse += step(scaled, order, b, std::min(order.size(), b + config_.batch_size));
+      sse += step(scaled, order, b, std::min(order.size(), b + config_.batch_size), profile);
+      if (profile) ++profile->steps;
     }
     const double train_loss = sse / (static_cast<double>(order.size()) * input_dimension());
-    const double val_loss = loss(scaled, validation);
+    Clock validation_clock(profile != nullptr);
+    const double val_loss = loss(scaled, validation, pass_workspaces_);
+    if (profile) profile->validation_s += validation_clock.lap();
     ++report.epochs;
     if (val_loss < best) {
       best = val_loss;
@@ -163,7 +253,34 @@ TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng) {
   }
   params_ = best_params;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (profile) finish_profile(report, *profile);
   return report;
+}
+
+void ConvAutoEncoder::start_profile(nn::TrainingProfile& profile) {
+  profile = {};
+  profile.threads = threads_;
+  for (std::size_t i = 0; i < net_.size(); ++i) profile.layers.push_back({net_.layer(i).name()});
+  lane_times_.assign(lane_grads_.size(), nn::LayerTimes{});
+  for (nn::LayerTimes& t : lane_times_) {
+    t.forward_s.assign(net_.size(), 0.0);
+    t.backward_s.assign(net_.size(), 0.0);
+  }
+}
+
+void ConvAutoEncoder::finish_profile(const TrainingReport& report,
+                                     nn::TrainingProfile& profile) const {
+  for (const nn::LayerTimes& t : lane_times_) {
+    for (std::size_t i = 0; i < net_.size(); ++i) {
+      profile.layers[i].forward_s += t.forward_s[i];
+      profile.layers[i].backward_s += t.backward_s[i];
+    }
+    profile.lane_other_s += t.other_s;
+  }
+  profile.epochs = report.epochs;
+  profile.total_s = report.seconds;
+  profile.other_s = report.seconds - profile.packing_s - profile.lanes_s - profile.gradient_sum_s -
+                    profile.optimiser_s - profile.validation_s;
 }
 
 RowMatrix ConvAutoEncoder::encode(const RowMatrix& observations) const {
@@ -174,13 +291,22 @@ RowMatrix ConvAutoEncoder::encode(const RowMatrix& observations) const {
   std::iota(rows.begin(), rows.end(), 0);
   RowMatrix out(observations.rows(), latent_dimension());
   const std::size_t chunks = (n + kEncodeChunk - 1) / kEncodeChunk;
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+  // every chunk kEncodeChunk wide (the last padded with zero columns): every product then has
+  // the same shape, so each column is computed by the same code path whatever its neighbours
+  const int team = static_cast<int>(std::clamp<std::size_t>(chunks, 1, threads_));
+  Workspaces workspaces(team);
+  for (nn::Workspace<float>& ws : workspaces) net_.prepare(ws);
+#pragma omp parallel for num_threads(team) schedule(dynamic, 1)
   for (std::size_t c = 0; c < chunks; ++c) {
     const std::size_t lo = c * kEncodeChunk, hi = std::min(n, lo + kEncodeChunk);
-    nn::Workspace<float> ws;
-    net_.forward(params_.data(), columns(scaled, rows, lo, hi), ws, 0, encoder_layers_);
+    nn::Workspace<float>& ws = workspaces[omp_get_thread_num()];
+    columns(scaled, rows, lo, hi, kEncodeChunk, ws.acts[0]);
+    net_.run_forward(params_.data(), ws, 0, encoder_layers_);
     out.middleRows(static_cast<Eigen::Index>(lo), static_cast<Eigen::Index>(hi - lo)) =
-        ws.acts[encoder_layers_].transpose().cast<double>();
+        ws.acts[encoder_layers_]
+            .leftCols(static_cast<Eigen::Index>(hi - lo))
+            .transpose()
+            .cast<double>();
   }
   return out;
 }
@@ -189,7 +315,8 @@ double ConvAutoEncoder::reconstruction_loss(const RowMatrix& observations) const
   if (!scaling_.fitted()) throw std::logic_error("auto-encoder used before training");
   std::vector<Eigen::Index> rows(static_cast<std::size_t>(observations.rows()));
   std::iota(rows.begin(), rows.end(), 0);
-  return loss(scaling_.apply(observations), rows);
+  Workspaces workspaces;
+  return loss(scaling_.apply(observations), rows, workspaces);
 }
 
 }  // namespace ruda

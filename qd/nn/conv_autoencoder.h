@@ -10,6 +10,11 @@
 // Determinism: a mini-batch is cut into `lanes` fixed slices whose gradients are computed in
 // parallel and summed in slice order, and Eigen runs single-threaded inside each, so the result
 // does not depend on the number of threads.
+//
+// Speed: the lanes keep their buffers from one step to the next, the Linear layers' weights are
+// packed once a step for all the lanes' products (nn/packed_product.h), and the gradient sum and
+// Adam run over blocks of parameters in parallel; none of it changes a bit of the results (the
+// tests in tests/qd/nn compare them). train(observations, rng, &profile) says where the time goes.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +22,7 @@
 
 #include "qd/encoder.h"
 #include "qd/nn/autoencoder_net.h"
+#include "qd/nn/training_profile.h"
 
 namespace ruda {
 
@@ -42,9 +48,16 @@ class ConvAutoEncoder : public Encoder {
 
   int latent_dimension() const override { return config_.shape.latent; }
   int input_dimension() const override { return config_.shape.channels * config_.shape.length; }
-  TrainingReport train(const RowMatrix& observations, Rng& rng) override;
+  TrainingReport train(const RowMatrix& observations, Rng& rng) override {
+    return train(observations, rng, nullptr);
+  }
+  // the same, filling *profile (when given) with where the time went; the results are the same
+  TrainingReport train(const RowMatrix& observations, Rng& rng, nn::TrainingProfile* profile);
+  // each row's code depends on that row only, bit for bit: not on the other rows, their number
+  // or the row's position (every chunk of rows is encoded at the same width, padded with zeros)
   RowMatrix encode(const RowMatrix& observations) const override;
   double reconstruction_loss(const RowMatrix& observations) const override;
+  bool encodes_rows_independently() const override { return true; }
 
   std::size_t parameter_count() const { return params_.size(); }
 
@@ -61,15 +74,25 @@ class ConvAutoEncoder : public Encoder {
 
  private:
   using Mat = nn::Mat<float>;
+  using Workspaces = std::vector<nn::Workspace<float>>;
 
-  // (features x n) normalised columns for the given rows of x
-  Mat columns(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows, std::size_t begin,
-              std::size_t end) const;
+  // x = the (features x width) normalised columns for rows [begin, end) of `rows`, then zero
+  // columns up to width (width 0: end - begin)
+  static void columns(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
+                      std::size_t begin, std::size_t end, Eigen::Index width, Mat& x);
   // one Adam step on the rows [begin, end) of order; returns the summed squared error
   double step(const RowMatrix& scaled, const std::vector<Eigen::Index>& order, std::size_t begin,
-              std::size_t end);
-  // mean squared error over the given rows, in parallel chunks
-  double loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows) const;
+              std::size_t end, nn::TrainingProfile* profile);
+  // the lanes' gradients summed in lane order into lane 0's, element ranges in parallel
+  void sum_lane_gradients();
+  // Adam on the summed gradient, element ranges in parallel
+  void adam_update();
+  // empties the profile and the lanes' timers; adds the lanes' timers and the totals to it
+  void start_profile(nn::TrainingProfile& profile);
+  void finish_profile(const TrainingReport& report, nn::TrainingProfile& profile) const;
+  // mean squared error over the given rows, in parallel chunks, with one workspace per thread
+  double loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
+              Workspaces& workspaces) const;
 
   AutoEncoderConfig config_;
   std::size_t encoder_layers_;  // set by make_autoencoder: declared before net_, initialised first
@@ -79,6 +102,11 @@ class ConvAutoEncoder : public Encoder {
   FeatureScaling scaling_;
   int threads_;
   std::vector<Eigen::VectorXf> lane_grads_;
+  Workspaces lane_workspaces_;                    // one per lane, kept between steps and trainings
+  Workspaces pass_workspaces_;                    // one per thread, for the validation passes
+  std::vector<nn::LayerTimes> lane_times_;        // one per lane, when profiling
+  std::vector<std::size_t> packing_layers_;       // the layers whose weights are packed for a step
+  std::vector<nn::PackedWeights<float>> packed_;  // one per layer, for the packing layers
 };
 
 }  // namespace ruda

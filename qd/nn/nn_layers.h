@@ -5,31 +5,84 @@
 // is how the observation streams are laid out, so flattening costs nothing. Parameters live in
 // one flat vector owned by the network; a layer sees its slice (weights first, then biases).
 // Templated on the scalar: float for training, double for the gradient checks in tests.
+//
+// The convolutions are matrix products on unrolled inputs; the unrolling and the reshaping
+// around the products copy contiguous runs or transpose in registers, and the buffers live in a
+// LayerScratch the caller keeps, so a training step allocates nothing. The products are Eigen's,
+// bit for bit, whether through Eigen or through product() and PackedLhs (packed_product.h), and
+// every sum of several terms into one element adds them in the same order as before these
+// buffers existed (the tests compare both ways, bit for bit).
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
+#include <vector>
+
+#include "qd/nn/packed_product.h"
 
 namespace ruda::nn {
 
 template <typename S>
 using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 
+// buffers a layer fills in its forward pass and reads in its backward pass (the unrolled input
+// of a convolution), and reuses from one call to the next. When set: buffers, the matrix
+// products' packing buffers (shared by the layers of a pass); packed, the layer's weights packed
+// for the current parameters (shared by the lanes of a step)
+template <typename S>
+struct LayerScratch {
+  Mat<S> a, b, c, t;
+  GemmBuffers<S>* buffers = nullptr;
+  const PackedWeights<S>* packed = nullptr;
+};
+
 template <typename S>
 class Layer {
  public:
   virtual ~Layer() = default;
+  virtual std::string name() const = 0;
   virtual std::size_t parameter_count() const { return 0; }
   virtual Eigen::Index input_size() const = 0;
   virtual Eigen::Index output_size() const = 0;
   // fan-in for initialisation (0: no parameters)
   virtual Eigen::Index fan_in() const { return 0; }
-  // y = f(x; params)
-  virtual void forward(const S* params, const Mat<S>& x, Mat<S>& y) const = 0;
-  // given x, y = f(x) and dL/dy: adds dL/dparams to grads and, when dx is given, sets dL/dx
-  virtual void backward(const S* params, const Mat<S>& x, const Mat<S>& y, const Mat<S>& dy,
-                        S* grads, Mat<S>* dx) const = 0;
+  // whether pack_weights does anything: it packs the weights for products with cols columns,
+  // so that passes given them in their scratch skip packing the weights themselves
+  virtual bool packs_weights() const { return false; }
+  virtual void pack_weights(const S* /*params*/, Eigen::Index /*cols*/,
+                            PackedWeights<S>& /*packed*/) const {}
+
+  // y = f(x; params), keeping in scratch what the backward pass needs
+  void forward(const S* params, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& scratch) const {
+    do_forward(params, x, y, scratch);
+  }
+  void forward(const S* params, const Mat<S>& x, Mat<S>& y) const {
+    LayerScratch<S> scratch;
+    do_forward(params, x, y, scratch);
+  }
+  // given x, y = f(x), dL/dy and the scratch of forward(x): adds dL/dparams to grads and, when
+  // dx is given (not dy), sets dL/dx. The scratch may be overwritten
+  void backward(const S* params, const Mat<S>& x, const Mat<S>& y, const Mat<S>& dy, S* grads,
+                Mat<S>* dx, LayerScratch<S>& scratch) const {
+    do_backward(params, x, y, dy, grads, dx, scratch);
+  }
+  // the same without the forward pass's scratch: recomputes it
+  void backward(const S* params, const Mat<S>& x, const Mat<S>& y, const Mat<S>& dy, S* grads,
+                Mat<S>* dx) const {
+    LayerScratch<S> scratch;
+    Mat<S> again;
+    do_forward(params, x, again, scratch);
+    do_backward(params, x, y, dy, grads, dx, scratch);
+  }
+
+ private:
+  virtual void do_forward(const S* params, const Mat<S>& x, Mat<S>& y,
+                          LayerScratch<S>& scratch) const = 0;
+  virtual void do_backward(const S* params, const Mat<S>& x, const Mat<S>& y, const Mat<S>& dy,
+                           S* grads, Mat<S>* dx, LayerScratch<S>& scratch) const = 0;
 };
 
 // y = W x + b, W (out x in)
@@ -37,25 +90,42 @@ template <typename S>
 class Linear : public Layer<S> {
  public:
   Linear(Eigen::Index in, Eigen::Index out) : in_(in), out_(out) {}
+  std::string name() const override {
+    return "Linear " + std::to_string(in_) + "->" + std::to_string(out_);
+  }
   std::size_t parameter_count() const override { return in_ * out_ + out_; }
   Eigen::Index input_size() const override { return in_; }
   Eigen::Index output_size() const override { return out_; }
   Eigen::Index fan_in() const override { return in_; }
-
-  void forward(const S* p, const Mat<S>& x, Mat<S>& y) const override {
-    y.noalias() = weights(p) * x;
-    y.colwise() += bias(p);
-  }
-  void backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g,
-                Mat<S>* dx) const override {
-    Eigen::Map<Mat<S>> gw(g, out_, in_);
-    Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + in_ * out_, out_);
-    gw.noalias() += dy * x.transpose();
-    gb += dy.rowwise().sum();
-    if (dx) dx->noalias() = weights(p).transpose() * dy;
+  bool packs_weights() const override { return true; }
+  void pack_weights(const S* p, Eigen::Index cols, PackedWeights<S>& packed) const override {
+    packed.forward.pack(p, out_, in_, out_, cols);
+    packed.backward.pack(p, in_, out_, out_, cols);
   }
 
  private:
+  void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
+    y.resize(out_, x.cols());
+    if (!s.packed || !s.buffers ||
+        !s.packed->forward.multiply(x.data(), in_, x.cols(), y.data(), out_, *s.buffers)) {
+      product(s.buffers, weights(p), x, y, false);
+    }
+    y.colwise() += bias(p);
+  }
+  void do_backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g, Mat<S>* dx,
+                   LayerScratch<S>& s) const override {
+    Eigen::Map<Mat<S>> gw(g, out_, in_);
+    Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + in_ * out_, out_);
+    product(s.buffers, dy, x.transpose(), gw, true);
+    gb += dy.rowwise().sum();
+    if (!dx) return;
+    dx->resize(in_, dy.cols());
+    if (!s.packed || !s.buffers ||
+        !s.packed->backward.multiply(dy.data(), out_, dy.cols(), dx->data(), in_, *s.buffers)) {
+      product(s.buffers, weights(p).transpose(), dy, *dx, false);
+    }
+  }
+
   Eigen::Map<const Mat<S>> weights(const S* p) const { return {p, out_, in_}; }
   Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>> bias(const S* p) const {
     return {p + in_ * out_, out_};
@@ -68,147 +138,232 @@ template <typename S>
 class Relu : public Layer<S> {
  public:
   explicit Relu(Eigen::Index size) : size_(size) {}
+  std::string name() const override { return "ReLU " + std::to_string(size_); }
   Eigen::Index input_size() const override { return size_; }
   Eigen::Index output_size() const override { return size_; }
-  void forward(const S*, const Mat<S>& x, Mat<S>& y) const override { y = x.cwiseMax(S(0)); }
-  void backward(const S*, const Mat<S>&, const Mat<S>& y, const Mat<S>& dy, S*,
-                Mat<S>* dx) const override {
+
+ private:
+  void do_forward(const S*, const Mat<S>& x, Mat<S>& y, LayerScratch<S>&) const override {
+    y = x.cwiseMax(S(0));
+  }
+  void do_backward(const S*, const Mat<S>&, const Mat<S>& y, const Mat<S>& dy, S*, Mat<S>* dx,
+                   LayerScratch<S>&) const override {
     if (dx) *dx = (y.array() > S(0)).select(dy, S(0));
   }
 
- private:
   Eigen::Index size_;
 };
 
+namespace detail {
+
+// gcc warns that a template argument of vector type (Eigen's packets) drops its alignment
+// attribute; Eigen silences the same warning in its own headers
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+
+// dst(c, r) = src(r, c), plus bias[r] when given: src a rows x cols column-major block with
+// leading dimension lds, dst its transpose with leading dimension ldd. In tiles of one packet
+// square, transposed in registers, so that both sides are read and written contiguously
+template <typename S>
+void transpose(const S* src, Eigen::Index lds, Eigen::Index rows, Eigen::Index cols, S* dst,
+               Eigen::Index ldd, const S* bias = nullptr) {
+  using Eigen::Index;
+  using Packet = typename Eigen::internal::packet_traits<S>::type;
+  constexpr Index w = Eigen::internal::unpacket_traits<Packet>::size;
+  Index r_end = 0, c_end = 0;
+  if constexpr (w > 1) {
+    r_end = rows - rows % w;
+    c_end = cols - cols % w;
+    for (Index c0 = 0; c0 < c_end; c0 += w) {
+      for (Index r0 = 0; r0 < r_end; r0 += w) {
+        Eigen::internal::PacketBlock<Packet, w> tile;
+        for (Index q = 0; q < w; ++q)
+          tile.packet[q] = Eigen::internal::ploadu<Packet>(src + r0 + (c0 + q) * lds);
+        Eigen::internal::ptranspose(tile);
+        for (Index q = 0; q < w; ++q) {
+          if (bias) {
+            tile.packet[q] =
+                Eigen::internal::padd(tile.packet[q], Eigen::internal::pset1<Packet>(bias[r0 + q]));
+          }
+          Eigen::internal::pstoreu(dst + c0 + (r0 + q) * ldd, tile.packet[q]);
+        }
+      }
+    }
+  }
+  // the edges: the last rows % w rows, then the last cols % w columns
+  auto one = [&](Index r, Index c) {
+    dst[c + r * ldd] = bias ? src[r + c * lds] + bias[r] : src[r + c * lds];
+  };
+  for (Index c = 0; c < c_end; ++c)
+    for (Index r = r_end; r < rows; ++r) one(r, c);
+  for (Index c = c_end; c < cols; ++c)
+    for (Index r = 0; r < rows; ++r) one(r, c);
+}
+
+#pragma GCC diagnostic pop
+
+}  // namespace detail
+
 // 1-D convolution, stride 1, no padding: (c_in x length) -> (c_out x length - k + 1);
-// W (c_out x c_in * k) with W(o, i * k + j) the weight of input channel i at offset j
+// W (c_out x c_in * k) with W(o, i * k + j) the weight of input channel i at offset j.
+// As a product: z = W patches, patches (c_in k x l_out batch) with column b l_out + t the
+// inputs sample b's output at time t sees. Scratch a keeps patches transposed (each of its
+// columns is then a run of an input channel, copied whole), b the product, c dL/dpatches, t a
+// sample's block of it transposed
 template <typename S>
 class Conv1d : public Layer<S> {
  public:
   Conv1d(Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k, Eigen::Index length)
       : c_in_(c_in), c_out_(c_out), k_(k), l_in_(length), l_out_(length - k + 1) {}
+  std::string name() const override {
+    return "Conv1d " + std::to_string(c_in_) + "->" + std::to_string(c_out_) + " k" +
+           std::to_string(k_);
+  }
   std::size_t parameter_count() const override { return c_out_ * c_in_ * k_ + c_out_; }
   Eigen::Index input_size() const override { return c_in_ * l_in_; }
   Eigen::Index output_size() const override { return c_out_ * l_out_; }
   Eigen::Index fan_in() const override { return c_in_ * k_; }
 
-  void forward(const S* p, const Mat<S>& x, Mat<S>& y) const override {
+ private:
+  void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
     const Eigen::Index batch = x.cols();
-    Mat<S> patches = im2col(x);  // (c_in k x l_out batch)
-    Mat<S> z = weights(p) * patches;
-    z.colwise() += bias(p);
-    // (c_out x l_out batch) -> (c_out l_out x batch)
+    unroll(x, s.a);
+    s.b.resize(c_out_, l_out_ * batch);
+    product(s.buffers, weights(p), s.a.transpose(), s.b, false);  // z
+    // z + bias, (c_out x l_out) per sample -> (c_out l_out) per sample
     y.resize(output_size(), batch);
-    for (Eigen::Index b = 0; b < batch; ++b)
-      for (Eigen::Index o = 0; o < c_out_; ++o)
-        y.col(b).segment(o * l_out_, l_out_) = z.row(o).segment(b * l_out_, l_out_).transpose();
+    for (Eigen::Index n = 0; n < batch; ++n) {
+      detail::transpose(s.b.data() + n * l_out_ * c_out_, c_out_, c_out_, l_out_, y.col(n).data(),
+                        l_out_, p + c_out_ * c_in_ * k_);
+    }
   }
 
-  void backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g,
-                Mat<S>* dx) const override {
+  void do_backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g, Mat<S>* dx,
+                   LayerScratch<S>& s) const override {
     const Eigen::Index batch = x.cols();
-    Mat<S> dz(c_out_, l_out_ * batch);
-    for (Eigen::Index b = 0; b < batch; ++b)
-      for (Eigen::Index o = 0; o < c_out_; ++o)
-        dz.row(o).segment(b * l_out_, l_out_) = dy.col(b).segment(o * l_out_, l_out_).transpose();
-    Mat<S> patches = im2col(x);
+    // dz (c_out x l_out batch) in scratch b, which held z
+    Mat<S>& dz = s.b;
+    dz.resize(c_out_, l_out_ * batch);
+    for (Eigen::Index n = 0; n < batch; ++n) {
+      detail::transpose(dy.col(n).data(), l_out_, l_out_, c_out_, dz.data() + n * l_out_ * c_out_,
+                        c_out_);
+    }
     Eigen::Map<Mat<S>> gw(g, c_out_, c_in_ * k_);
     Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + c_out_ * c_in_ * k_, c_out_);
-    gw.noalias() += dz * patches.transpose();
+    product(s.buffers, dz, s.a, gw, true);
     gb += dz.rowwise().sum();
     if (!dx) return;
-    Mat<S> dpatches = weights(p).transpose() * dz;
+    Mat<S>& dpatches = s.c;
+    dpatches.resize(c_in_ * k_, l_out_ * batch);
+    product(s.buffers, weights(p).transpose(), dz, dpatches, false);
+    // col2im: each input gets its k terms in offset order j = 0, 1, ...
+    const Eigen::Index rows = c_in_ * k_;
+    s.t.resize(l_out_, rows);
     dx->setZero(input_size(), batch);
-    for (Eigen::Index b = 0; b < batch; ++b)
+    for (Eigen::Index n = 0; n < batch; ++n) {
+      detail::transpose(dpatches.data() + n * l_out_ * rows, rows, rows, l_out_, s.t.data(),
+                        l_out_);
+      auto out = dx->col(n);
       for (Eigen::Index i = 0; i < c_in_; ++i)
         for (Eigen::Index j = 0; j < k_; ++j)
-          dx->col(b).segment(i * l_in_ + j, l_out_) +=
-              dpatches.row(i * k_ + j).segment(b * l_out_, l_out_).transpose();
+          out.segment(i * l_in_ + j, l_out_) += s.t.col(i * k_ + j);
+    }
   }
 
- private:
-  Mat<S> im2col(const Mat<S>& x) const {
+  // patches transposed (l_out batch x c_in k): column i k + j is channel i shifted by j
+  void unroll(const Mat<S>& x, Mat<S>& patches_t) const {
     const Eigen::Index batch = x.cols();
-    Mat<S> patches(c_in_ * k_, l_out_ * batch);
-    for (Eigen::Index b = 0; b < batch; ++b)
-      for (Eigen::Index i = 0; i < c_in_; ++i)
-        for (Eigen::Index j = 0; j < k_; ++j)
-          patches.row(i * k_ + j).segment(b * l_out_, l_out_) =
-              x.col(b).segment(i * l_in_ + j, l_out_).transpose();
-    return patches;
+    patches_t.resize(l_out_ * batch, c_in_ * k_);
+    for (Eigen::Index i = 0; i < c_in_; ++i)
+      for (Eigen::Index j = 0; j < k_; ++j)
+        for (Eigen::Index n = 0; n < batch; ++n)
+          patches_t.col(i * k_ + j).segment(n * l_out_, l_out_) =
+              x.col(n).segment(i * l_in_ + j, l_out_);
   }
   Eigen::Map<const Mat<S>> weights(const S* p) const { return {p, c_out_, c_in_ * k_}; }
-  Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>> bias(const S* p) const {
-    return {p + c_out_ * c_in_ * k_, c_out_};
-  }
   Eigen::Index c_in_, c_out_, k_, l_in_, l_out_;
 };
 
 // 1-D transposed convolution, stride 1, no padding: (c_in x length) -> (c_out x length + k - 1);
 // W (c_out * k x c_in) with W(o * k + j, i) the weight from input channel i to output channel o
-// at offset j: y(o, t + j) += W(o * k + j, i) x(i, t)
+// at offset j: y(o, t + j) += W(o * k + j, i) x(i, t). As a product: cols = W xr, xr
+// (c_in x l_in batch) the input by channel. Scratch a keeps xr transposed (each column a
+// channel, copied whole), b the product, c dL/dxr, t a sample's block transposed
 template <typename S>
 class ConvTranspose1d : public Layer<S> {
  public:
   ConvTranspose1d(Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k, Eigen::Index length)
       : c_in_(c_in), c_out_(c_out), k_(k), l_in_(length), l_out_(length + k - 1) {}
+  std::string name() const override {
+    return "ConvTranspose1d " + std::to_string(c_in_) + "->" + std::to_string(c_out_) + " k" +
+           std::to_string(k_);
+  }
   std::size_t parameter_count() const override { return c_out_ * k_ * c_in_ + c_out_; }
   Eigen::Index input_size() const override { return c_in_ * l_in_; }
   Eigen::Index output_size() const override { return c_out_ * l_out_; }
   Eigen::Index fan_in() const override { return c_in_ * k_; }
 
-  void forward(const S* p, const Mat<S>& x, Mat<S>& y) const override {
-    const Eigen::Index batch = x.cols();
-    Mat<S> cols = weights(p) * channels_by_time(x);  // (c_out k x l_in batch)
-    y.resize(output_size(), batch);
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      for (Eigen::Index o = 0; o < c_out_; ++o) {
-        auto out = y.col(b).segment(o * l_out_, l_out_);
-        out.setConstant(bias(p)[o]);
-        for (Eigen::Index j = 0; j < k_; ++j)
-          out.segment(j, l_in_) += cols.row(o * k_ + j).segment(b * l_in_, l_in_).transpose();
-      }
-    }
-  }
-
-  void backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g,
-                Mat<S>* dx) const override {
-    const Eigen::Index batch = x.cols();
-    Mat<S> dcols(c_out_ * k_, l_in_ * batch);
-    Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + c_out_ * k_ * c_in_, c_out_);
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      for (Eigen::Index o = 0; o < c_out_; ++o) {
-        auto d = dy.col(b).segment(o * l_out_, l_out_);
-        gb[o] += d.sum();
-        for (Eigen::Index j = 0; j < k_; ++j)
-          dcols.row(o * k_ + j).segment(b * l_in_, l_in_) = d.segment(j, l_in_).transpose();
-      }
-    }
-    Mat<S> xr = channels_by_time(x);
-    Eigen::Map<Mat<S>> gw(g, c_out_ * k_, c_in_);
-    gw.noalias() += dcols * xr.transpose();
-    if (!dx) return;
-    Mat<S> dxr = weights(p).transpose() * dcols;  // (c_in x l_in batch)
-    dx->resize(input_size(), batch);
-    for (Eigen::Index b = 0; b < batch; ++b)
-      for (Eigen::Index i = 0; i < c_in_; ++i)
-        dx->col(b).segment(i * l_in_, l_in_) = dxr.row(i).segment(b * l_in_, l_in_).transpose();
-  }
-
  private:
-  // (c_in l_in x batch) -> (c_in x l_in batch)
-  Mat<S> channels_by_time(const Mat<S>& x) const {
+  void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
+    const Eigen::Index batch = x.cols(), rows = c_out_ * k_;
+    by_channel(x, s.a);
+    s.b.resize(rows, l_in_ * batch);
+    product(s.buffers, weights(p), s.a.transpose(), s.b, false);  // (c_out k x l_in batch)
+    // each output: the bias, then its k terms in offset order j = 0, 1, ...
+    const S* b = p + c_out_ * k_ * c_in_;
+    s.t.resize(l_in_, rows);
+    y.resize(output_size(), batch);
+    for (Eigen::Index n = 0; n < batch; ++n) {
+      detail::transpose(s.b.data() + n * l_in_ * rows, rows, rows, l_in_, s.t.data(), l_in_);
+      auto out = y.col(n);
+      for (Eigen::Index o = 0; o < c_out_; ++o) {
+        out.segment(o * l_out_, l_out_).setConstant(b[o]);
+        for (Eigen::Index j = 0; j < k_; ++j)
+          out.segment(o * l_out_ + j, l_in_) += s.t.col(o * k_ + j);
+      }
+    }
+  }
+
+  void do_backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g, Mat<S>* dx,
+                   LayerScratch<S>& s) const override {
+    const Eigen::Index batch = x.cols(), rows = c_out_ * k_;
+    Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + c_out_ * k_ * c_in_, c_out_);
+    for (Eigen::Index n = 0; n < batch; ++n)
+      for (Eigen::Index o = 0; o < c_out_; ++o)
+        gb[o] += dy.col(n).segment(o * l_out_, l_out_).sum();
+    // dcols (c_out k x l_in batch) in scratch b, which held the product: per sample, the runs
+    // of dy each weight row sees, then transposed
+    Mat<S>& dcols = s.b;
+    dcols.resize(rows, l_in_ * batch);
+    s.t.resize(l_in_, rows);
+    for (Eigen::Index n = 0; n < batch; ++n) {
+      for (Eigen::Index o = 0; o < c_out_; ++o)
+        for (Eigen::Index j = 0; j < k_; ++j)
+          s.t.col(o * k_ + j) = dy.col(n).segment(o * l_out_ + j, l_in_);
+      detail::transpose(s.t.data(), l_in_, l_in_, rows, dcols.data() + n * l_in_ * rows, rows);
+    }
+    Eigen::Map<Mat<S>> gw(g, c_out_ * k_, c_in_);
+    product(s.buffers, dcols, s.a, gw, true);
+    if (!dx) return;
+    Mat<S>& dxr = s.c;
+    dxr.resize(c_in_, l_in_ * batch);
+    product(s.buffers, weights(p).transpose(), dcols, dxr, false);  // (c_in x l_in batch)
+    dx->resize(input_size(), batch);
+    for (Eigen::Index n = 0; n < batch; ++n) {
+      detail::transpose(dxr.data() + n * l_in_ * c_in_, c_in_, c_in_, l_in_, dx->col(n).data(),
+                        l_in_);
+    }
+  }
+
+  // xr transposed (l_in batch x c_in): column i is channel i
+  void by_channel(const Mat<S>& x, Mat<S>& xr_t) const {
     const Eigen::Index batch = x.cols();
-    Mat<S> xr(c_in_, l_in_ * batch);
-    for (Eigen::Index b = 0; b < batch; ++b)
-      for (Eigen::Index i = 0; i < c_in_; ++i)
-        xr.row(i).segment(b * l_in_, l_in_) = x.col(b).segment(i * l_in_, l_in_).transpose();
-    return xr;
+    xr_t.resize(l_in_ * batch, c_in_);
+    for (Eigen::Index i = 0; i < c_in_; ++i)
+      for (Eigen::Index n = 0; n < batch; ++n)
+        xr_t.col(i).segment(n * l_in_, l_in_) = x.col(n).segment(i * l_in_, l_in_);
   }
   Eigen::Map<const Mat<S>> weights(const S* p) const { return {p, c_out_ * k_, c_in_}; }
-  Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>> bias(const S* p) const {
-    return {p + c_out_ * k_ * c_in_, c_out_};
-  }
   Eigen::Index c_in_, c_out_, k_, l_in_, l_out_;
 };
 

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
+#include <vector>
 
 namespace ruda {
 namespace {
@@ -103,9 +106,121 @@ TEST(ConvAutoEncoderTest, EncodesIntoTheLatentCodeTheDecoderReconstructsFrom) {
   FeatureScaling scaling;
   scaling.fit(x);
   EXPECT_GT((z - scaling.apply(x).leftCols(2)).norm(), 1e-3);
-  // encoding in one batch or row by row gives codes of the same size and close values
+  // encoding in one batch or row by row gives the same codes, bit for bit
   RowMatrix one = ae.encode(x.topRows(1));
-  EXPECT_NEAR((one.row(0) - z.row(0)).norm(), 0.0, 1e-5);
+  EXPECT_EQ(std::memcmp(one.data(), z.data(), sizeof(double) * one.size()), 0);
+}
+
+}  // namespace
+}  // namespace ruda
+
+namespace ruda {
+namespace {
+
+// paper-shaped rows (18 streams x 30 samples) from 3 hidden factors and noise
+RowMatrix paper_rows(int n, Rng& rng) {
+  RowMatrix x(n, 18 * 30);
+  for (int i = 0; i < n; ++i) {
+    const double a = rng.uniform(-1, 1), b = rng.uniform(-1, 1), c = rng.uniform(-1, 1);
+    for (int s = 0; s < 18; ++s)
+      for (int t = 0; t < 30; ++t)
+        x(i, s * 30 + t) = a * std::sin(t * (s + 1) / 9.0) + b * (s - 8.5) / 9 +
+                           c * std::cos(t / 5.0 + s) + 0.1 * rng.uniform(-1, 1);
+  }
+  return x;
+}
+
+bool same_row(const RowMatrix& a, Eigen::Index i, const RowMatrix& b, Eigen::Index j) {
+  return std::memcmp(a.row(i).data(), b.row(j).data(), sizeof(double) * a.cols()) == 0;
+}
+
+TEST(ConvAutoEncoderTest, EachRowsCodeIsTheSameBitForBitInAnyCall) {
+  // the paper's shape, where the products are large enough for Eigen's blocked kernels
+  Rng data_rng(10), rng(11);
+  const RowMatrix x = paper_rows(200, data_rng);
+  AutoEncoderConfig c;
+  c.max_epochs = 1;
+  c.threads = 2;
+  ConvAutoEncoder ae(c, rng);
+  ae.train(x, rng);
+  const RowMatrix all = ae.encode(x);
+
+  // groups of rows of every size around the chunk width, from several offsets
+  for (int size : {1, 2, 3, 63, 64, 65, 127, 129, 200}) {
+    for (int first : {0, 1, 70, 200 - size}) {
+      if (first + size > 200) continue;
+      const RowMatrix part = ae.encode(x.middleRows(first, size));
+      for (int i = 0; i < size; ++i) {
+        EXPECT_TRUE(same_row(part, i, all, first + i)) << size << " rows from " << first;
+      }
+    }
+  }
+  // shuffled, with repeats, and with one thread
+  std::vector<Eigen::Index> order(200);
+  std::iota(order.begin(), order.end(), 0);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  order.insert(order.end(), {5, 5, 199, 0});
+  RowMatrix shuffled(static_cast<Eigen::Index>(order.size()), x.cols());
+  for (std::size_t i = 0; i < order.size(); ++i) shuffled.row(i) = x.row(order[i]);
+  const RowMatrix codes = ae.encode(shuffled);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    EXPECT_TRUE(same_row(codes, static_cast<Eigen::Index>(i), all, order[i])) << "row " << i;
+  }
+  ConvAutoEncoder one_thread(c, rng);
+  ConvAutoEncoder::State state = ae.state();
+  one_thread.set_state(state);
+  const RowMatrix again = one_thread.encode(x);
+  EXPECT_EQ(std::memcmp(again.data(), all.data(), sizeof(double) * all.size()), 0);
+}
+
+TEST(ConvAutoEncoderTest, ProfileTimesEveryPartAndChangesNoResult) {
+  RowMatrix encoded[2];
+  ConvAutoEncoder::State states[2];
+  TrainingReport reports[2];
+  nn::TrainingProfile profile;
+  for (int profiled : {0, 1}) {
+    Rng data_rng(12), rng(13);
+    const RowMatrix x = structured_rows(600, data_rng);  // > 500 rows: with validation splits
+    AutoEncoderConfig c = small_config(1);  // one thread: the lanes' times add up to their wall
+    c.max_epochs = 4;
+    ConvAutoEncoder ae(c, rng);
+    reports[profiled] = profiled ? ae.train(x, rng, &profile) : ae.train(x, rng);
+    encoded[profiled] = ae.encode(x);
+    states[profiled] = ae.state();
+  }
+  EXPECT_EQ(std::memcmp(encoded[0].data(), encoded[1].data(), encoded[0].size() * sizeof(double)),
+            0);
+  EXPECT_EQ(std::memcmp(states[0].params.data(), states[1].params.data(),
+                        states[0].params.size() * sizeof(float)),
+            0);
+  EXPECT_EQ(reports[0].validation_loss, reports[1].validation_loss);
+
+  // 450 training rows a epoch in batches of 32: 15 steps
+  EXPECT_EQ(profile.epochs, 4);
+  EXPECT_EQ(profile.steps, 4 * 15);
+  EXPECT_EQ(profile.threads, 1);
+  ASSERT_EQ(profile.layers.size(), 16u);
+  EXPECT_EQ(profile.layers[0].name, "Conv1d 4->8 k3");
+  for (const nn::LayerProfile& l : profile.layers) {
+    EXPECT_GT(l.forward_s, 0) << l.name;
+    EXPECT_GT(l.backward_s, 0) << l.name;
+  }
+  for (double part : {profile.packing_s, profile.lanes_s, profile.gradient_sum_s,
+                      profile.optimiser_s, profile.validation_s, profile.other_s}) {
+    EXPECT_GT(part, 0);
+  }
+  EXPECT_DOUBLE_EQ(profile.total_s, reports[1].seconds);
+  const double parts = profile.packing_s + profile.lanes_s + profile.gradient_sum_s +
+                       profile.optimiser_s + profile.validation_s + profile.other_s;
+  EXPECT_NEAR(parts, profile.total_s, 1e-9);
+  // with one thread the lanes' layers and their own work are the lanes' wall time, less the
+  // clock reads and loop around them
+  // (no bound from below: how much of the wall time each part takes depends on the machine's
+  // load, and a test asserts behaviour, not speed)
+  EXPECT_LE(profile.lane_thread_s(), profile.lanes_s * 1.001);
+  const std::string table = nn::format_profile(profile);
+  EXPECT_NE(table.find("ConvTranspose1d 8->4 k3"), std::string::npos);
+  EXPECT_NE(table.find("optimiser (Adam)"), std::string::npos);
 }
 
 }  // namespace

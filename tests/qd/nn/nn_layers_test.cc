@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 
 #include "qd/nn/autoencoder_net.h"
@@ -152,6 +153,175 @@ TEST(NnLayersTest, PaperShapeHasTheExpectedSizes) {
   EXPECT_EQ(net.layer(0).input_size(), 18 * 30);
   EXPECT_EQ(net.layer(encoder_layers - 1).output_size(), 10);
   EXPECT_EQ(net.layer(net.size() - 1).output_size(), 18 * 30);
+}
+
+// (memcmp with no bytes still needs pointers: an empty matrix has none)
+template <typename Derived>
+bool same_bits(const Eigen::PlainObjectBase<Derived>& a, const Eigen::PlainObjectBase<Derived>& b) {
+  using S = typename Derived::Scalar;
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(S) * a.size()) == 0);
+}
+
+template <typename S>
+Mat<S> random_of(Eigen::Index r, Eigen::Index c, Rng& rng) {
+  return random_matrix(r, c, rng).cast<S>();
+}
+
+TEST(NnLayersTest, TransposeCopiesEveryElementAndAddsTheBias) {
+  Rng rng(7);
+  // sizes around the packet width (8 floats, 4 doubles), inside larger leading dimensions
+  for (int rows : {1, 3, 8, 13, 26}) {
+    for (int cols : {1, 4, 9, 30}) {
+      const Mat<float> src = random_of<float>(rows + 2, cols, rng);
+      const Mat<float> bias = random_of<float>(rows, 1, rng);
+      Mat<float> dst = Mat<float>::Zero(cols + 1, rows), with_bias = dst;
+      detail::transpose(src.data(), src.rows(), rows, cols, dst.data(), dst.rows());
+      detail::transpose(src.data(), src.rows(), rows, cols, with_bias.data(), with_bias.rows(),
+                        bias.data());
+      for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < cols; ++c) {
+          EXPECT_EQ(dst(c, r), src(r, c));
+          EXPECT_EQ(with_bias(c, r), src(r, c) + bias(r));
+        }
+      }
+      EXPECT_EQ(dst.row(cols).norm(), 0.0f) << "wrote past the block";
+    }
+  }
+}
+
+// c = a b through PackedLhs equals Eigen's product bit for bit, or PackedLhs declines
+template <typename S, int Order>
+void check_packed_product(Eigen::Index rows, Eigen::Index depth, Eigen::Index packed_cols,
+                          Eigen::Index cols, bool expect_used, Rng& rng) {
+  Eigen::setNbThreads(1);  // Eigen's own threads would be another code path
+  // Order == RowMajor: a is the transpose of a column-major (depth x rows) matrix
+  const Mat<S> stored =
+      Order == Eigen::ColMajor ? random_of<S>(rows, depth, rng) : random_of<S>(depth, rows, rng);
+  const Mat<S> a = Order == Eigen::ColMajor ? stored : Mat<S>(stored.transpose());
+  const Mat<S> b = random_of<S>(depth, cols, rng);
+  PackedLhs<S, Order> packed;
+  packed.pack(stored.data(), rows, depth, stored.rows(), packed_cols);
+  Mat<S> c(rows, cols), expected;
+  GemmBuffers<S> buffers;
+  const bool used = packed.multiply(b.data(), depth, cols, c.data(), rows, buffers);
+  EXPECT_EQ(used, expect_used) << rows << " x " << depth << " x " << cols;
+  if (Order == Eigen::ColMajor) {
+    expected.noalias() = Eigen::Map<const Mat<S>>(stored.data(), rows, depth) * b;
+  } else {
+    expected.noalias() = Eigen::Map<const Mat<S>>(stored.data(), depth, rows).transpose() * b;
+  }
+  if (used) {
+    EXPECT_TRUE(same_bits(c, expected)) << rows << " x " << depth << " x " << cols;
+  }
+}
+
+TEST(NnLayersTest, PackedProductsAreEigensProductsBitForBit) {
+  Rng rng(8);
+  // the paper's Linear layers at the lanes' width and at others, both orientations
+  check_packed_product<float, Eigen::ColMajor>(256, 3328, 16, 16, true, rng);
+  check_packed_product<float, Eigen::RowMajor>(3328, 256, 16, 16, true, rng);
+  check_packed_product<float, Eigen::ColMajor>(3072, 256, 16, 16, true, rng);
+  check_packed_product<float, Eigen::RowMajor>(256, 3072, 16, 16, true, rng);
+  check_packed_product<float, Eigen::ColMajor>(10, 256, 16, 16, true, rng);
+  check_packed_product<float, Eigen::ColMajor>(256, 3328, 5, 5, true, rng);
+  check_packed_product<double, Eigen::ColMajor>(300, 1000, 7, 7, true, rng);
+  check_packed_product<double, Eigen::RowMajor>(1000, 300, 7, 7, true, rng);
+  // packed for one width, used at another: used where the blocking agrees, exact either way
+  check_packed_product<float, Eigen::ColMajor>(256, 3328, 16, 13, true, rng);
+  // where Eigen takes another path the packing is not used
+  check_packed_product<float, Eigen::ColMajor>(256, 3328, 16, 1, false, rng);  // one column
+  check_packed_product<float, Eigen::ColMajor>(4, 5, 3, 3, false, rng);        // coefficient-wise
+}
+
+// product() through buffers equals Eigen's product bit for bit, for every storage order of the
+// operands, for c = a b and c += a b, and on the paths where Eigen does not run its GEMM
+template <typename S>
+void check_buffered_products(Eigen::Index rows, Eigen::Index depth, Eigen::Index cols, Rng& rng) {
+  Eigen::setNbThreads(1);
+  const Mat<S> a = random_of<S>(rows, depth, rng), at = a.transpose();
+  const Mat<S> b = random_of<S>(depth, cols, rng), bt = b.transpose();
+  const Mat<S> start = random_of<S>(rows, cols, rng);
+  GemmBuffers<S> buffers;
+  auto check = [&](const auto& lhs, const auto& rhs) {
+    for (bool add : {false, true}) {
+      Mat<S> mine = start, eigen = start;
+      product(&buffers, lhs, rhs, mine, add);
+      product<S>(nullptr, lhs, rhs, eigen, add);
+      EXPECT_TRUE(same_bits(mine, eigen)) << rows << " x " << depth << " x " << cols;
+    }
+  };
+  check(a, b);
+  check(at.transpose(), b);
+  check(a, bt.transpose());
+  check(at.transpose(), bt.transpose());
+  check(Eigen::Map<const Mat<S>>(a.data(), rows, depth), b);
+}
+
+TEST(NnLayersTest, BufferedProductsAreEigensProductsBitForBit) {
+  Rng rng(10);
+  // the paper's shapes for 16 columns, some with blocking along every dimension
+  check_buffered_products<float>(128, 384, 416, rng);
+  check_buffered_products<float>(384, 128, 416, rng);
+  check_buffered_products<float>(128, 416, 384, rng);
+  check_buffered_products<float>(256, 3328, 16, rng);
+  check_buffered_products<float>(256, 16, 3328, rng);
+  check_buffered_products<float>(3328, 256, 16, rng);
+  check_buffered_products<float>(700, 900, 650, rng);
+  check_buffered_products<double>(300, 500, 37, rng);
+  // odd sizes, one column, small enough for Eigen's coefficient-wise product
+  check_buffered_products<float>(27, 5, 9, rng);
+  check_buffered_products<float>(40, 30, 1, rng);
+  check_buffered_products<float>(3, 4, 5, rng);
+}
+
+// forward and backward with the forward pass's scratch, product buffers and weights packed for
+// the batch equal the passes without them, bit for bit
+template <typename S>
+void check_scratch_paths(const Layer<S>& layer, Eigen::Index batch, Rng& rng) {
+  Eigen::setNbThreads(1);
+  const V p64 = random_matrix(static_cast<Eigen::Index>(layer.parameter_count()), 1, rng);
+  const Eigen::Matrix<S, Eigen::Dynamic, 1> p = p64.cast<S>();
+  const Mat<S> x = random_of<S>(layer.input_size(), batch, rng);
+  const Mat<S> dy = random_of<S>(layer.output_size(), batch, rng);
+  Mat<S> y_plain, y_scratch, dx_plain, dx_scratch;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> g_plain = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(p.size());
+  Eigen::Matrix<S, Eigen::Dynamic, 1> g_scratch = g_plain;
+  layer.forward(p.data(), x, y_plain);
+  layer.backward(p.data(), x, y_plain, dy, g_plain.data(), &dx_plain);
+  LayerScratch<S> scratch;
+  GemmBuffers<S> buffers;
+  scratch.buffers = &buffers;
+  PackedWeights<S> packed;
+  if (layer.packs_weights()) {
+    layer.pack_weights(p.data(), batch, packed);
+    scratch.packed = &packed;
+  }
+  for (int round = 0; round < 2; ++round) {  // reused buffers give the same results
+    g_scratch.setZero();
+    layer.forward(p.data(), x, y_scratch, scratch);
+    layer.backward(p.data(), x, y_scratch, dy, g_scratch.data(), &dx_scratch, scratch);
+    EXPECT_TRUE(same_bits(y_plain, y_scratch)) << layer.name();
+    EXPECT_TRUE(same_bits(dx_plain, dx_scratch)) << layer.name();
+    EXPECT_TRUE(same_bits(g_plain, g_scratch)) << layer.name();
+  }
+}
+
+TEST(NnLayersTest, ScratchBuffersAndPackedWeightsChangeNoBit) {
+  Rng rng(9);
+  std::size_t encoder_layers = 0;
+  Sequential<float> net = make_autoencoder<float>(AutoEncoderShape{}, &encoder_layers);
+  for (std::size_t i = 0; i < net.size(); ++i) check_scratch_paths(net.layer(i), 16, rng);
+  check_scratch_paths(Linear<double>(40, 30), 6, rng);
+  check_scratch_paths(Conv1d<double>(3, 5, 3, 11), 3, rng);
+  check_scratch_paths(ConvTranspose1d<double>(5, 3, 3, 9), 3, rng);
+}
+
+TEST(NnLayersTest, LayersHaveNames) {
+  EXPECT_EQ(Conv1d<float>(18, 128, 3, 30).name(), "Conv1d 18->128 k3");
+  EXPECT_EQ(ConvTranspose1d<float>(128, 18, 3, 28).name(), "ConvTranspose1d 128->18 k3");
+  EXPECT_EQ(Linear<float>(3328, 256).name(), "Linear 3328->256");
+  EXPECT_EQ(Relu<float>(256).name(), "ReLU 256");
 }
 
 }  // namespace
