@@ -17,6 +17,7 @@ add_library(ruda_run STATIC
   run/experiment.cc
   run/npy.cc
   run/qd_benchmark.cc
+  run/encoder_benchmark.cc
   run/run_config.cc
   run/run_folder.cc
   run/run_records.cc

@@ -84,6 +84,7 @@ add_executable(tasks_tests
   tasks/run/elite_selection_test.cc
   tasks/run/experiment_test.cc
   tasks/run/numerical_faults_test.cc
+  tasks/run/qd_benchmark_test.cc
   tasks/run/run_config_test.cc
   tasks/run/run_folder_test.cc
   tasks/run/sweep_test.cc

@@ -13,6 +13,7 @@
 #include "engine/mujoco_model.h"
 #include "engine/util/progress.h"
 #include "tasks/render/render_benchmark.h"
+#include "tasks/run/encoder_benchmark.h"
 #include "tasks/run/qd_benchmark.h"
 #include "tools/commands.h"
 
@@ -28,10 +29,14 @@ struct BenchOptions {
   bool convergence = false;
   bool testspeed = false;
   bool qd = false;
+  bool encoder = false;
+  int rows = 5000;
+  int epochs = 5;
   bool render = false;
   bool mpi = false, mpi_round = false;
   std::vector<int> ranks = {1, 2, 3};
   int rounds = 3;
+  double episode_seconds = 3;  // --mpi only
   int frames = 60;
   int clip_runs = 3;
   int archive_size = 5000;
@@ -152,6 +157,38 @@ int run_convergence(const BenchOptions& o, const mjModel* m) {
   return 0;
 }
 
+// the worker core counts the --qd benchmark projects to
+const std::vector<int> kScalingCores = {2, 32, 128, 512, 2048};
+
+nlohmann::json scaling_json(const std::vector<ScalingRow>& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ScalingRow& row : rows) {
+    out.push_back({{"cores", row.cores},
+                   {"run_s", row.run_s},
+                   {"serial_share", row.serial_share},
+                   {"protocol_s", row.protocol_s},
+                   {"runs_at_once", row.runs_at_once},
+                   {"cores_per_run", row.cores_per_run}});
+  }
+  return out;
+}
+
+nlohmann::json archive_costs_json(const ArchiveCosts& c) {
+  return {{"normalisation_fit_s", c.normalisation_fit_s},
+          {"insert_batch_s", c.insert_batch_s},
+          {"refill_s", c.refill_s}};
+}
+
+void print_archive_costs(const char* label, const QdBenchmarkReport& r, const ArchiveCosts& c) {
+  std::printf("%s archive:\n", label);
+  std::printf("  refit the normalisation to %d elites         %8.4f s  (median of 5)\n",
+              r.archive_size, c.normalisation_fit_s);
+  std::printf("  insert %d offspring (refit + encode + add)  %8.4f s\n", r.offspring,
+              c.insert_batch_s);
+  std::printf("  refill all %d elites (refit + re-add)       %8.4f s\n", r.archive_size,
+              c.refill_s);
+}
+
 int run_qd(const BenchOptions& o, const mjModel* m) {
   Progress progress("qd bench", 100, "%");
   QdBenchmarkReport r = run_qd_benchmark(m, o.threads, o.archive_size, o.seed,
@@ -159,11 +196,11 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
   if (o.json) {
     std::cout << nlohmann::json{{"archive_size", r.archive_size},
                                 {"offspring", r.offspring},
+                                {"buffer_size", r.buffer_size},
                                 {"threads", r.threads},
                                 {"evals_per_s", r.evals_per_s},
-                                {"normalisation_fit_s", r.normalisation_fit_s},
-                                {"insert_batch_s", r.insert_batch_s},
-                                {"refill_s", r.refill_s},
+                                {"euclidean", archive_costs_json(r.euclidean)},
+                                {"relevance", archive_costs_json(r.relevance)},
                                 {"first_training_s", r.first_training_s},
                                 {"first_training_epochs", r.first_training_epochs},
                                 {"update_training_s", r.update_training_s},
@@ -171,29 +208,68 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
                                 {"iterations", r.iterations},
                                 {"encoder_updates", r.encoder_updates},
                                 {"projected_run_s", r.projected_run_s},
+                                {"simulation_s", r.simulation_s},
+                                {"archive_s", r.archive_s},
+                                {"encoder_s", r.encoder_s},
                                 {"simulation_share", r.simulation_share},
                                 {"archive_share", r.archive_share},
-                                {"encoder_share", r.encoder_share}}
+                                {"encoder_share", r.encoder_share},
+                                {"scaling", scaling_json(project_scaling(r, kScalingCores))}}
                      .dump(2)
               << "\n";
     return 0;
   }
   std::printf("archive of %d elites, %d threads, simulation %.1f evaluations/s\n", r.archive_size,
               r.threads, r.evals_per_s);
-  std::printf("normalisation: refit to %d elites      %8.4f s  (median of 5)\n", r.archive_size,
-              r.normalisation_fit_s);
-  std::printf("insert %d offspring (refit + describe + add) %8.4f s\n", r.offspring,
-              r.insert_batch_s);
-  std::printf("refill all %d elites (refit + re-add)  %8.4f s\n", r.archive_size, r.refill_s);
+  print_archive_costs("Euclidean (AURORA)", r, r.euclidean);
+  print_archive_costs("relevance to a buffer of 200 (RUDA)", r, r.relevance);
   std::printf("auto-encoder, first training           %8.2f s  (%d epochs)\n", r.first_training_s,
               r.first_training_epochs);
   std::printf("auto-encoder, later update + re-encode %8.2f s  (%d epochs)\n", r.update_training_s,
               r.update_training_epochs);
   std::printf(
-      "projected %d-iteration run: %.0f s; simulation %.1f %%, archive %.1f %%, encoder "
+      "projected %d-iteration RUDA run: %.0f s; simulation %.1f %%, archive %.1f %%, encoder "
       "%.1f %% (%d updates)\n",
       r.iterations, r.projected_run_s, 100 * r.simulation_share, 100 * r.archive_share,
       100 * r.encoder_share, r.encoder_updates);
+  std::printf("projected on more worker cores (serial parts as measured here):\n");
+  std::printf("  %6s  %10s  %8s  %14s  %s\n", "cores", "one run", "serial", "150 runs",
+              "(runs at once x cores each)");
+  for (const ScalingRow& row : project_scaling(r, kScalingCores)) {
+    std::printf("  %6d  %8.1f h  %6.1f %%  %10.1f days  (%d x %d)\n", row.cores, row.run_s / 3600,
+                100 * row.serial_share, row.protocol_s / 86400, row.runs_at_once,
+                row.cores_per_run);
+  }
+  return 0;
+}
+
+int run_encoder(const BenchOptions& o) {
+  const EncoderBenchmarkReport r = run_encoder_benchmark(o.rows, o.epochs, o.threads, o.seed);
+  if (o.json) {
+    nlohmann::json layers = nlohmann::json::array();
+    for (const auto& l : r.profile.layers) {
+      layers.push_back(
+          {{"name", l.name}, {"forward_s", l.forward_s}, {"backward_s", l.backward_s}});
+    }
+    std::cout << nlohmann::json{{"rows", r.rows},
+                                {"epochs", r.epochs},
+                                {"threads", r.threads},
+                                {"epoch_s", r.epoch_s},
+                                {"layers", layers},
+                                {"lanes_s", r.profile.lanes_s},
+                                {"packing_s", r.profile.packing_s},
+                                {"gradient_sum_s", r.profile.gradient_sum_s},
+                                {"optimiser_s", r.profile.optimiser_s},
+                                {"validation_s", r.profile.validation_s},
+                                {"other_s", r.profile.other_s},
+                                {"total_s", r.profile.total_s}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::printf("%s", nn::format_profile(r.profile).c_str());
+  std::printf("auto-encoder: %d threads, %d rows, %d epochs: %.3f s an epoch\n", r.threads, r.rows,
+              r.epochs, r.epoch_s);
   return 0;
 }
 
@@ -251,6 +327,15 @@ CommandAction add_bench_command(CLI::App& app) {
                 "also run mujoco-testspeed (libmujoco-samples) on the model in every round");
   sub->add_flag("--qd", o->qd,
                 "measure archive insertion, refill and auto-encoder training at --archive-size");
+  sub->add_flag("--encoder", o->encoder,
+                "profile the auto-encoder's training on --rows random rows for --epochs epochs "
+                "(tools/torch_autoencoder_epoch.py times PyTorch on the same work)");
+  sub->add_option("--rows", o->rows, "rows the --encoder benchmark trains on")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
+  sub->add_option("--epochs", o->epochs, "epochs of the --encoder benchmark")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   sub->add_option("--archive-size", o->archive_size, "elites in the --qd benchmark's archive")
       ->check(CLI::Range(100, 100000))
       ->capture_default_str();
@@ -284,12 +369,20 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_option("--rounds", o->rounds, "alternating rounds of the --mpi benchmark")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  sub->add_option("--episode-seconds", o->episode_seconds,
+                  "with --mpi: episodes cut to this length, local and MPI alike, so that "
+                  "evaluations are cheap enough to expose rank 0's cost per evaluation")
+      ->check(CLI::Range(0.005, 3.0))
+      ->capture_default_str();
   // one measurement of --mpi, in a process of its own (under mpirun or not)
   sub->add_flag("--mpi-round", o->mpi_round)->group("");
   add_mpi_timeout_option(sub);
   return [o] {
+    if (o->episode_seconds < 3 && !o->mpi && !o->mpi_round) {
+      throw std::runtime_error("--episode-seconds is for --mpi only");
+    }
     const MpiBenchOptions mpi{o->model, o->threads, o->seconds, o->seed,
-                              o->json,  o->ranks,   o->rounds};
+                              o->json,  o->ranks,   o->rounds,  o->episode_seconds};
     if (o->mpi && !mpi_has_workers()) return run_mpi_bench(mpi);
     ModelPtr m = load_model(o->model);
     if (o->mpi_round || o->mpi) return run_mpi_bench_round(mpi, m.get());
@@ -297,6 +390,7 @@ CommandAction add_bench_command(CLI::App& app) {
       throw std::runtime_error("under mpirun, ruda bench measures only --mpi");
     }
     if (o->qd) return run_qd(*o, m.get());
+    if (o->encoder) return run_encoder(*o);
     if (o->render) return run_render(*o, m.get());
     return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());
   };

@@ -12,6 +12,7 @@
 #include "qd/descriptor_normalisation.h"
 #include "qd/descriptor_source.h"
 #include "qd/nn/conv_autoencoder.h"
+#include "qd/relevance.h"
 #include "tasks/hexapod/hexapod_scorer.h"
 
 namespace ruda {
@@ -72,37 +73,54 @@ RowMatrix time_encoder(DescriptorSource& source, const std::vector<const Individ
   return descriptors;
 }
 
-// an archive of N elites (threshold 0 adds them all); insertion at the median distance between
-// nearest elites, so offspring take every branch of the add rule; the refill at threshold 0,
-// which keeps all N and makes every re-insertion a full distance pass: an upper bound
-void time_archive(DescriptorSource& source, const std::vector<Individual>& individuals,
-                  const RowMatrix& descriptors, QdBenchmarkReport& rep) {
-  const int archive_size = rep.archive_size;
-  EuclideanMetric euclid;
-  Archive full({0.1, 15}, &euclid, 0.0);
-  for (int i = 0; i < archive_size; ++i) full.add(individuals[i], descriptors.row(i).transpose());
+// the offspring as a run meets them: never described by the current encoder
+std::vector<Individual> fresh_copies(const std::vector<Individual>& individuals, std::size_t begin,
+                                     std::size_t end) {
+  std::vector<Individual> out(individuals.begin() + static_cast<std::ptrdiff_t>(begin),
+                              individuals.begin() + static_cast<std::ptrdiff_t>(end));
+  for (Individual& i : out) i.cached_latent_revision = 0;
+  return out;
+}
+
+// the median distance from an elite to its nearest, under metric, over every 10th elite
+double median_nearest_distance(const Archive& archive, const Metric& metric) {
   std::vector<double> nearest;
-  for (int i = 0; i < archive_size; i += 10) {
+  for (Eigen::Index i = 0; i < archive.descriptors().rows(); i += 10) {
     Eigen::VectorXd d;
-    euclidean_distances(descriptors.row(i).transpose(), full.descriptors(), d);
+    metric.distances_from(archive.descriptors().row(i).transpose(), archive.descriptors(), d);
     d[i] = std::numeric_limits<double>::infinity();
     nearest.push_back(d.minCoeff());
   }
-  const double insert_threshold = median(nearest);
-  const auto elites = pointers(individuals, 0, archive_size);
-  const std::size_t total = archive_size + rep.offspring;
-  const auto offspring = pointers(individuals, archive_size, total);
+  return median(nearest);
+}
+
+// an archive of N elites under metric (threshold 0 adds them all); insertion at the median
+// distance between nearest elites, so offspring take every branch of the add rule; the refill
+// at threshold 0, which keeps all N and makes every re-insertion a full distance pass: an upper
+// bound. With a buffer, the insertion re-describes it as the loop does after every refit
+ArchiveCosts time_archive(DescriptorSource& source, const std::vector<Individual>& individuals,
+                          const RowMatrix& descriptors, const Metric& metric,
+                          RelevanceBuffer* buffer, const QdBenchmarkReport& rep) {
+  Archive full({0.1, 15}, &metric, 0.0);
+  for (int i = 0; i < rep.archive_size; ++i) {
+    full.add(individuals[i], descriptors.row(i).transpose());
+  }
+  const double insert_threshold = median_nearest_distance(full, metric);
   std::vector<double> insert_times, refill_times, fit_times;
   for (int rep_i = 0; rep_i < 5; ++rep_i) {
     Archive a = full;
     a.set_threshold(insert_threshold);
+    std::vector<Individual> offspring =
+        fresh_copies(individuals, rep.archive_size, rep.archive_size + rep.offspring);
     auto tf = Clock::now();
-    source.fit_to_container(elites);  // the container's statistics, before every insertion
+    source.fit_to_container(pointers_to(a.elites()));  // the container's statistics
     fit_times.push_back(since(tf));
     auto ti = Clock::now();
-    RowMatrix d = source.describe(offspring);
+    if (buffer) buffer->redescribe(source);
+    RowMatrix d = source.describe(pointers_to(offspring));
     for (int i = 0; i < rep.offspring; ++i) {
-      a.add(*offspring[i], d.row(i).transpose());
+      double novelty = 0;
+      a.add(std::move(offspring[i]), d.row(i).transpose(), &novelty);
     }
     insert_times.push_back(since(ti));
     Archive b = full;
@@ -110,25 +128,72 @@ void time_archive(DescriptorSource& source, const std::vector<Individual>& indiv
     b.refill(b.descriptors());
     refill_times.push_back(since(tr));
   }
-  rep.normalisation_fit_s = median(fit_times);
-  rep.insert_batch_s = median(insert_times) + rep.normalisation_fit_s;
-  rep.refill_s = median(refill_times) + rep.normalisation_fit_s;
+  ArchiveCosts costs;
+  costs.normalisation_fit_s = median(fit_times);
+  costs.insert_batch_s = median(insert_times) + costs.normalisation_fit_s;
+  costs.refill_s = median(refill_times) + costs.normalisation_fit_s;
+  return costs;
 }
 
-// projection: per iteration, simulation + insertion + a refill every 10 iterations; the
-// encoder's updates at 0, 10, 30, ...
+// both pipelines: Euclidean (AURORA) and relevance to a buffer of every (N / buffer)-th elite
+void time_archives(DescriptorSource& source, const std::vector<Individual>& individuals,
+                   const RowMatrix& descriptors, QdBenchmarkReport& rep) {
+  EuclideanMetric euclid;
+  rep.euclidean = time_archive(source, individuals, descriptors, euclid, nullptr, rep);
+  RelevanceBuffer buffer(static_cast<std::size_t>(rep.buffer_size));
+  const int stride = std::max(1, rep.archive_size / rep.buffer_size);
+  for (int i = 0; i < rep.archive_size && buffer.size() < buffer.capacity(); i += stride) {
+    buffer.push(individuals[i], descriptors.row(i).transpose());
+  }
+  RelevanceMetric relevance(buffer, 15);
+  rep.relevance = time_archive(source, individuals, descriptors, relevance, &buffer, rep);
+}
+
+// projection of a RUDA run: per iteration, simulation + insertion + a refill every 10, with
+// relevance; the encoder's updates at 0, 10, 30, ...
 void project_run(QdBenchmarkReport& rep) {
   for (int it = 0; it < rep.iterations; ++it) rep.encoder_updates += encoder_update_due(it);
-  const double sim = rep.iterations * rep.offspring / rep.evals_per_s;
-  const double archive = rep.iterations * (rep.insert_batch_s + rep.refill_s / 10);
-  const double encoder = rep.encoder_updates * rep.update_training_s;
-  rep.projected_run_s = sim + archive + encoder;
-  rep.simulation_share = sim / rep.projected_run_s;
-  rep.archive_share = archive / rep.projected_run_s;
-  rep.encoder_share = encoder / rep.projected_run_s;
+  rep.simulation_s = rep.iterations * rep.offspring / rep.evals_per_s;
+  rep.archive_s = rep.iterations * (rep.relevance.insert_batch_s + rep.relevance.refill_s / 10);
+  rep.encoder_s = rep.encoder_updates * rep.update_training_s;
+  rep.projected_run_s = rep.simulation_s + rep.archive_s + rep.encoder_s;
+  rep.simulation_share = rep.simulation_s / rep.projected_run_s;
+  rep.archive_share = rep.archive_s / rep.projected_run_s;
+  rep.encoder_share = rep.encoder_s / rep.projected_run_s;
 }
 
 }  // namespace
+
+std::vector<ScalingRow> project_scaling(const QdBenchmarkReport& rep, const std::vector<int>& cores,
+                                        int protocol_runs) {
+  const double eval_s = rep.threads / rep.evals_per_s;  // one evaluation on one core
+  const double serial_per_iteration = rep.archive_s / rep.iterations;
+  auto run_s = [&](int c) {
+    const int rounds = (rep.offspring + c - 1) / c;
+    return rep.iterations * (rounds * eval_s + serial_per_iteration) + rep.encoder_s;
+  };
+  std::vector<ScalingRow> rows;
+  for (int total : cores) {
+    ScalingRow row;
+    row.cores = total;
+    const int c_run = std::min(total, rep.offspring);
+    row.run_s = run_s(c_run);
+    row.serial_share = (rep.archive_s + rep.encoder_s) / row.run_s;
+    row.protocol_s = std::numeric_limits<double>::infinity();
+    for (int c = 1; c <= c_run; ++c) {
+      const int at_once = std::min(protocol_runs, total / c);
+      const int waves = (protocol_runs + at_once - 1) / at_once;
+      const double wall = waves * run_s(c);
+      if (wall < row.protocol_s) {
+        row.protocol_s = wall;
+        row.runs_at_once = at_once;
+        row.cores_per_run = c;
+      }
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_size,
                                    std::uint64_t seed,
@@ -152,7 +217,7 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
       std::make_unique<LearnedDescriptors>(std::make_unique<ConvAutoEncoder>(ae, rng)));
   const RowMatrix descriptors =
       time_encoder(source, pointers(individuals, 0, archive_size), rng, rep, progress);
-  time_archive(source, individuals, descriptors, rep);
+  time_archives(source, individuals, descriptors, rep);
   project_run(rep);
   report(progress, 1.0);
   return rep;

@@ -6,29 +6,56 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace ruda {
 
-struct QdBenchmarkReport {
-  int archive_size = 0;  // N, elites in the measured archive
-  int offspring = 128;   // batch inserted
-  int threads = 0;
-  double evals_per_s = 0;  // simulation, measured while collecting the observations
-  // median time to refit the descriptor normalisation to the N elites (encoding them all)
+// one archive pipeline's costs (medians of 5)
+struct ArchiveCosts {
+  // refit the descriptor normalisation to the N elites (their latents z-scored anew)
   double normalisation_fit_s = 0;
-  // median time to insert `offspring` individuals (refit + describe + add)
+  // insert `offspring` fresh individuals: refit, (with relevance) re-describe the buffer,
+  // encode the offspring, add them
   double insert_batch_s = 0;
-  double refill_s = 0;          // median time to refit, then empty and re-add all N elites
+  double refill_s = 0;  // refit, then empty and re-add all N elites
+};
+
+struct QdBenchmarkReport {
+  int archive_size = 0;   // N, elites in the measured archive
+  int offspring = 128;    // batch inserted
+  int buffer_size = 200;  // relevance buffer members (RUDA's)
+  int threads = 0;
+  double evals_per_s = 0;       // simulation, measured while collecting the observations
+  ArchiveCosts euclidean;       // AURORA's pipeline (MeS: the same archive)
+  ArchiveCosts relevance;       // RUDA's: distances stretched by relevance to the buffer
   double first_training_s = 0;  // auto-encoder training from scratch on N observations
   int first_training_epochs = 0;
   double update_training_s = 0;  // a later update, weights carried over, plus re-encoding N
   int update_training_epochs = 0;
-  // projection for a run of `iterations` iterations (15 000 in the paper)
+  // projection for a RUDA run of `iterations` iterations (15 000 in the paper): the costlier
+  // archive (relevance) and the encoder
   int iterations = 15000;
   int encoder_updates = 0;  // updates at 0, 10, 30, ... within the run
   double simulation_share = 0, archive_share = 0, encoder_share = 0;
   double projected_run_s = 0;
+  double simulation_s = 0, archive_s = 0, encoder_s = 0;  // the projected run's parts
 };
+
+// the projected wall time of one RUDA run and of the paper's protocol on `cores` worker cores,
+// from a report's measured costs. One core evaluates at the measured rate per thread; an
+// iteration's batch of equal-length episodes runs in ceil(batch / c) rounds on c cores (so one
+// run uses at most `offspring` cores); the archive and the encoder are serial, as measured here.
+// The protocol's runs share the cores: the split (runs at once, cores each) with the shortest
+// wall time is chosen
+struct ScalingRow {
+  int cores = 0;
+  double run_s = 0;         // one run on min(cores, offspring) cores
+  double serial_share = 0;  // of that run: archive + encoder
+  double protocol_s = 0;    // `protocol_runs` runs
+  int runs_at_once = 0, cores_per_run = 0;
+};
+std::vector<ScalingRow> project_scaling(const QdBenchmarkReport& report,
+                                        const std::vector<int>& cores, int protocol_runs = 150);
 
 // evaluates `archive_size` + `offspring` random controllers on m, trains the auto-encoder on
 // them, fills an archive and times insertion, refill and training; progress gets 0..1
