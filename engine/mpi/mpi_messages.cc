@@ -22,29 +22,14 @@ constexpr std::uint64_t magic(char kind) {
   return 0x3330495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
 }
 
-// BinaryWriter's layout (a value as its bytes, an array after its length), built in one string
-// sized up front and moved out, so that a message is copied once, into place
-class MessageWriter {
+// a message: its magic, then BinaryWriter's layout, built in one string sized up front and moved
+// out, so that a message is copied once, into place
+class MessageWriter : public BinaryWriter {
  public:
   MessageWriter(char kind, std::size_t size) {
-    bytes_.reserve(size);
+    reserve(size);
     value(magic(kind));
   }
-  template <typename T>
-  void value(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  template <typename T>
-  void array(const T* data, std::size_t n) {
-    value<std::uint64_t>(n);
-    bytes_.append(reinterpret_cast<const char*>(data), n * sizeof(T));
-  }
-  void text(const std::string& s) { array(s.data(), s.size()); }
-  std::string take() { return std::move(bytes_); }
-
- private:
-  std::string bytes_;
 };
 
 constexpr std::size_t kHeaderBytes = 64;  // at least a message's magic, counts and numbers

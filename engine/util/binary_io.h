@@ -35,6 +35,10 @@ class BinaryWriter {
     bytes_.append(reinterpret_cast<const char*>(m.data()), m.size() * sizeof(typename M::Scalar));
   }
   const std::string& bytes() const { return bytes_; }
+  // room for `size` bytes up front, so that a message of known size is built in one allocation
+  void reserve(std::size_t size) { bytes_.reserve(size); }
+  // the bytes, moved out
+  std::string take() { return std::move(bytes_); }
 
  private:
   std::string bytes_;
