@@ -140,6 +140,10 @@ ruda_cli_test(cli.eval_random_runs 0 "\"valid\": 3"
               ${RUDA_BIN} eval --random 3 --threads 2 --summary)
 ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\""
               ${RUDA_BIN} bench --threads 2 --seconds 0.2 --json)
+# 600 rows: 450 trained and 150 validated, at 34 209 792 and 11 532 288 operations a row (the
+# counts ProductsCountTheirOperations checks by hand)
+ruda_cli_test(cli.bench_encoder_json 0 "\"machine_gemm_gflop_per_s\".*\"rows\": 600.*\"share_of_gemm_rate\".*\"training_gflop\": 15.3944064.*\"validation_gflop\": 1.7298432"
+              ${RUDA_BIN} bench --encoder --rows 600 --epochs 1 --threads 2 --json)
 ruda_cli_test(cli.eval_out_refuses_to_overwrite 1 "ruda: error: .*existing.json already exists"
               ${RUDA_BIN} eval --random 1 --out ${CLI_FIXTURES}/existing.json)
 ruda_cli_test(cli.eval_out_unwritable_folder 1 "ruda: error: cannot write /no/such/folder/out.json"

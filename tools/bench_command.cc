@@ -262,12 +262,21 @@ int run_encoder(const BenchOptions& o) {
                                 {"optimiser_s", r.profile.optimiser_s},
                                 {"validation_s", r.profile.validation_s},
                                 {"other_s", r.profile.other_s},
-                                {"total_s", r.profile.total_s}}
+                                {"total_s", r.profile.total_s},
+                                {"training_gflop", r.profile.training_flop / 1e9},
+                                {"validation_gflop", r.profile.validation_flop / 1e9},
+                                {"gflop_per_s", r.profile.flops_per_s() / 1e9},
+                                {"machine_gemm_gflop_per_s", r.gemm_flops_per_s / 1e9},
+                                {"share_of_gemm_rate", r.gemm_share}}
                      .dump(2)
               << "\n";
     return 0;
   }
   std::printf("%s", nn::format_profile(r.profile).c_str());
+  std::printf(
+      "this machine's float product on %d threads (Eigen, 768^3 each): %.1f GFLOP/s; the "
+      "training's products ran at %.0f %% of it\n",
+      r.threads, r.gemm_flops_per_s / 1e9, 100 * r.gemm_share);
   std::printf("auto-encoder: %d threads, %d rows, %d epochs: %.3f s an epoch\n", r.threads, r.rows,
               r.epochs, r.epoch_s);
   return 0;

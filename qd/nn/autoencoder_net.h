@@ -105,6 +105,19 @@ class Sequential {
     }
   }
 
+  // floating-point operations of the products, per sample: a forward pass (inference), or a
+  // forward and a backward pass (training: weight gradients everywhere, input gradients for
+  // every layer but the first, as run_backward computes them)
+  double inference_flops() const {
+    double macs = 0;
+    for (const auto& l : layers_) macs += l->multiply_adds();
+    return 2 * macs;
+  }
+  double training_flops() const {
+    if (layers_.empty()) return 0;
+    return 3 * inference_flops() - 2 * layers_.front()->multiply_adds();
+  }
+
   // PyTorch's default: weights and biases uniform in +-1/sqrt(fan_in)
   void initialise(S* params, Rng& rng) const {
     for (std::size_t i = 0; i < layers_.size(); ++i) {

@@ -236,6 +236,10 @@ TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng,
       sse += step(scaled, order, b, std::min(order.size(), b + config_.batch_size), profile);
       if (profile) ++profile->steps;
     }
+    if (profile) {
+      profile->training_flop += net_.training_flops() * static_cast<double>(order.size());
+      profile->validation_flop += net_.inference_flops() * static_cast<double>(validation.size());
+    }
     const double train_loss = sse / (static_cast<double>(order.size()) * input_dimension());
     Clock validation_clock(profile != nullptr);
     const double val_loss = loss(scaled, validation, pass_workspaces_);

@@ -49,6 +49,9 @@ class Layer {
   virtual Eigen::Index output_size() const = 0;
   // fan-in for initialisation (0: no parameters)
   virtual Eigen::Index fan_in() const { return 0; }
+  // the multiply-adds of the forward pass's product, per sample (0: no product); the backward
+  // pass's weight and input gradients are products of the same size each
+  virtual double multiply_adds() const { return 0; }
   // whether pack_weights does anything: it packs the weights for products with cols columns,
   // so that passes given them in their scratch skip packing the weights themselves
   virtual bool packs_weights() const { return false; }
@@ -97,6 +100,7 @@ class Linear : public Layer<S> {
   Eigen::Index input_size() const override { return in_; }
   Eigen::Index output_size() const override { return out_; }
   Eigen::Index fan_in() const override { return in_; }
+  double multiply_adds() const override { return static_cast<double>(in_) * out_; }
   bool packs_weights() const override { return true; }
   void pack_weights(const S* p, Eigen::Index cols, PackedWeights<S>& packed) const override {
     packed.forward.pack(p, out_, in_, out_, cols);
@@ -223,6 +227,9 @@ class Conv1d : public Layer<S> {
   Eigen::Index input_size() const override { return c_in_ * l_in_; }
   Eigen::Index output_size() const override { return c_out_ * l_out_; }
   Eigen::Index fan_in() const override { return c_in_ * k_; }
+  double multiply_adds() const override {
+    return static_cast<double>(c_out_) * c_in_ * k_ * l_out_;
+  }
 
  private:
   void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
@@ -302,6 +309,7 @@ class ConvTranspose1d : public Layer<S> {
   Eigen::Index input_size() const override { return c_in_ * l_in_; }
   Eigen::Index output_size() const override { return c_out_ * l_out_; }
   Eigen::Index fan_in() const override { return c_in_ * k_; }
+  double multiply_adds() const override { return static_cast<double>(c_out_) * k_ * c_in_ * l_in_; }
 
  private:
   void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {

@@ -11,6 +11,10 @@ double TrainingProfile::lane_thread_s() const {
   return s;
 }
 
+double TrainingProfile::flops_per_s() const {
+  return total_s > 0 ? (training_flop + validation_flop) / total_s : 0;
+}
+
 std::string format_profile(const TrainingProfile& p) {
   const double epochs = p.epochs > 0 ? p.epochs : 1;
   const double thread_s = p.lane_thread_s();
@@ -51,6 +55,13 @@ std::string format_profile(const TrainingProfile& p) {
     std::snprintf(line, sizeof line, "  %-28s %32.1f\n", name, s * per_epoch);
     out += line;
   }
+  std::snprintf(line, sizeof line,
+                "arithmetic of the products: %.1f GFLOP an epoch (%.1f training, %.1f "
+                "validation), %.1f GFLOP/s\n",
+                (p.training_flop + p.validation_flop) / epochs / 1e9,
+                p.training_flop / epochs / 1e9, p.validation_flop / epochs / 1e9,
+                p.flops_per_s() / 1e9);
+  out += line;
   return out;
 }
 

@@ -32,9 +32,14 @@ struct TrainingProfile {
   int epochs = 0;
   long steps = 0;  // mini-batches
   int threads = 0;
+  // floating-point operations of the products (Sequential::training_flops and inference_flops
+  // times the samples trained and validated): the arithmetic the training cannot do without
+  double training_flop = 0, validation_flop = 0;
 
   // the layers' and lane_other_s's thread-seconds, summed
   double lane_thread_s() const;
+  // the products' operations over the training's wall time
+  double flops_per_s() const;
 };
 
 // a table in milliseconds per epoch: each layer's forward and backward (its share of lanes_s),

@@ -1,5 +1,12 @@
 #include "tasks/run/encoder_benchmark.h"
 
+#include <omp.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
 #include "qd/nn/conv_autoencoder.h"
 
 namespace ruda {
@@ -20,7 +27,39 @@ EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int threads,
   report.epochs = r.epochs;
   report.threads = report.profile.threads;
   report.epoch_s = r.seconds / r.epochs;
+  report.gemm_flops_per_s = measure_gemm_rate(report.threads);
+  if (report.gemm_flops_per_s > 0) {
+    report.gemm_share = report.profile.flops_per_s() / report.gemm_flops_per_s;
+  }
   return report;
+}
+
+double measure_gemm_rate(int threads) {
+  constexpr int kSize = 768, kProducts = 8, kRounds = 5;
+  Eigen::setNbThreads(1);  // each thread its own product, as the training's lanes
+  std::vector<double> rates;
+#pragma omp parallel num_threads(threads)
+  {
+    const Eigen::MatrixXf a = Eigen::MatrixXf::Constant(kSize, kSize, 0.5f);
+    const Eigen::MatrixXf b = Eigen::MatrixXf::Constant(kSize, kSize, 0.25f);
+    Eigen::MatrixXf c(kSize, kSize);
+    c.noalias() = a * b;  // pages touched, buffers sized
+    const int team = omp_get_num_threads();
+    for (int round = 0; round < kRounds; ++round) {
+#pragma omp barrier
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < kProducts; ++i) c.noalias() = a * b;
+#pragma omp barrier
+#pragma omp master
+      {
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rates.push_back(2.0 * kSize * kSize * kSize * kProducts * team / s);
+      }
+    }
+  }
+  std::nth_element(rates.begin(), rates.begin() + kRounds / 2, rates.end());
+  return rates[kRounds / 2];
 }
 
 }  // namespace ruda

@@ -218,9 +218,35 @@ TEST(ConvAutoEncoderTest, ProfileTimesEveryPartAndChangesNoResult) {
   // (no bound from below: how much of the wall time each part takes depends on the machine's
   // load, and a test asserts behaviour, not speed)
   EXPECT_LE(profile.lane_thread_s(), profile.lanes_s * 1.001);
+  // 8 000 multiply-adds a sample forward (ProductsCountTheirOperations); 450 rows trained and
+  // 150 validated an epoch
+  EXPECT_DOUBLE_EQ(profile.training_flop, 4 * 450 * 46080.0);
+  EXPECT_DOUBLE_EQ(profile.validation_flop, 4 * 150 * 16000.0);
+  EXPECT_DOUBLE_EQ(profile.flops_per_s(),
+                   (4 * 450 * 46080.0 + 4 * 150 * 16000.0) / profile.total_s);
   const std::string table = nn::format_profile(profile);
   EXPECT_NE(table.find("ConvTranspose1d 8->4 k3"), std::string::npos);
   EXPECT_NE(table.find("optimiser (Adam)"), std::string::npos);
+  EXPECT_NE(table.find("GFLOP an epoch"), std::string::npos);
+}
+
+// the products' operations, counted by hand from each layer's product: (out x in) x (in x 1)
+// for a Linear layer, (c_out x c_in k) x (c_in k x l_out) for a convolution, (c_out k x c_in) x
+// (c_in x l_in) for a transposed one
+TEST(ConvAutoEncoderTest, ProductsCountTheirOperations) {
+  std::size_t encoder_layers = 0;
+  // small: 960 + 1536 + 1024 + 32 | 32 + 768 + 1152 + 1536 + 960 = 8000 multiply-adds
+  const auto small = nn::make_autoencoder<float>({4, 12, 8, 3, 16, 2}, &encoder_layers);
+  EXPECT_DOUBLE_EQ(small.inference_flops(), 2 * 8000.0);
+  // training: the forward product, the weight gradient, the input gradient but the first's
+  EXPECT_DOUBLE_EQ(small.training_flops(), 2 * (3 * 8000.0 - 960));
+  // the hexapod's: Conv1d 128 x 54 x 28, Conv1d 128 x 384 x 26, Linear 3328 x 256, 256 x 10,
+  // 10 x 256, 256 x 3072, ConvTranspose1d 384 x 128 x 24, 384 x 128 x 26, 54 x 128 x 28
+  const double macs =
+      193536.0 + 1277952 + 851968 + 2560 + 2560 + 786432 + 1179648 + 1277952 + 193536;
+  const auto paper = nn::make_autoencoder<float>({}, &encoder_layers);
+  EXPECT_DOUBLE_EQ(paper.inference_flops(), 2 * macs);
+  EXPECT_DOUBLE_EQ(paper.training_flops(), 2 * (3 * macs - 193536));
 }
 
 }  // namespace
