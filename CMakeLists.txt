@@ -24,15 +24,25 @@ endif()
 # rounding would depend on the compiler's choices and the ISA: RUDA_FP_CONTRACT=off (default)
 # rounds every product (Eigen's explicit FMA kernels stay); fast is the compiler's default, which
 # ruda used before it had this option (README "Builds" measures both). every target gets the same flags:
-# Eigen's alignment must agree across translation units. AVX-512 is left out: no faster here,
-# and gcc 12 warns falsely inside its intrinsics
+# Eigen's alignment must agree across translation units. AVX-512 is left out unless
+# RUDA_AVX512=ON with an ISA that has it (x86-64-v4, or native on such a CPU): the auto-encoder's
+# products then use 16-wide kernels (faster where the CPU runs them at full width, as Zen 4 and 5
+# and recent Xeons do), and results round differently from the default build (README "Builds")
 set(RUDA_ARCH "x86-64-v3" CACHE STRING "-march for every target: x86-64-v3 (default), native, x86-64, ...")
+option(RUDA_AVX512 "let RUDA_ARCH's AVX-512, if it has any, be used (results round differently)" OFF)
 set(RUDA_FP_CONTRACT "off" CACHE STRING "-ffp-contract: off (default) or fast")
 set_property(CACHE RUDA_FP_CONTRACT PROPERTY STRINGS off fast)
 if(NOT RUDA_FP_CONTRACT MATCHES "^(off|fast)$")
   message(FATAL_ERROR "RUDA_FP_CONTRACT must be off or fast, not '${RUDA_FP_CONTRACT}'")
 endif()
-set(RUDA_ARCH_FLAGS -march=${RUDA_ARCH} -mno-avx512f -ffp-contract=${RUDA_FP_CONTRACT})
+set(RUDA_ARCH_FLAGS -march=${RUDA_ARCH} -ffp-contract=${RUDA_FP_CONTRACT})
+if(NOT RUDA_AVX512)
+  list(INSERT RUDA_ARCH_FLAGS 1 -mno-avx512f)
+else()
+  # gcc 12 warns falsely inside the AVX-512 intrinsics that take _mm512_undefined_*() (gcc bug
+  # 105593), wherever Eigen inlines them into our code
+  list(APPEND RUDA_ARCH_FLAGS -Wno-maybe-uninitialized)
+endif()
 add_compile_options(${RUDA_ARCH_FLAGS})
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 string(JOIN " " RUDA_BUILD_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${RUDA_ARCH_FLAGS})

@@ -61,6 +61,19 @@ archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | head -n 1)
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 suppressions=$PWD/tests/tsan.supp" \
   OMP_TOOL_LIBRARIES="$archer" \
   ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'ResultQueue|BatchEvaluator|ConvAutoEncoder|QdLoop'
+# the AVX-512 build (README "Builds"), where this CPU has AVX-512: the auto-encoder's products
+# take Eigen's 16-wide kernels there, so the suites that hold it to its contracts (the products
+# bit-identical to Eigen's, training and the QD loop identical on any thread count) run on them
+if grep -qw avx512f /proc/cpuinfo; then
+  stage "auto-encoder and QD core tests (AVX-512 build: -DRUDA_ARCH=x86-64-v4 -DRUDA_AVX512=ON)"
+  cmake -S . -B build-avx512 -DCMAKE_BUILD_TYPE=Release -DRUDA_ARCH=x86-64-v4 -DRUDA_AVX512=ON \
+    >/dev/null
+  cmake --build build-avx512 -j"$jobs" --target qd_tests
+  ctest --test-dir build-avx512 --output-on-failure -j"$jobs" \
+    -R 'ConvAutoEncoder|NnLayers|QdLoop|DescriptorSource|Archive|Relevance'
+else
+  stage "AVX-512 build left out: this CPU has no AVX-512"
+fi
 # every reader of outside input under libFuzzer, clang with ASan + UBSan, 20 s each (tools/fuzz.sh)
 stage "fuzzing (libFuzzer, clang + ASan + UBSan)"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
