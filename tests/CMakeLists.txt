@@ -144,6 +144,10 @@ ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"steps_
 # counts ProductsCountTheirOperations checks by hand)
 ruda_cli_test(cli.bench_encoder_json 0 "\"machine_gemm_gflop_per_s\".*\"rows\": 600.*\"share_of_gemm_rate\".*\"training_gflop\": 15.3944064.*\"validation_gflop\": 1.7298432"
               ${RUDA_BIN} bench --encoder --rows 600 --epochs 1 --threads 2 --json)
+# the side-by-side measurement of a run against the bench (R-MeS: no encoder to train)
+set(RUN_AGAINST_BENCH ${CMAKE_CURRENT_BINARY_DIR}/run-against-bench)
+ruda_cli_test(cli.run_against_bench 0 "bench before-1 .*bench after-1 .*run / bench .*where it went +evaluation"
+              bash -c "rm -rf ${RUN_AGAINST_BENCH} && ${CMAKE_SOURCE_DIR}/tools/run_against_bench.sh --ruda ${RUDA_BIN} --variant rmes --iterations 2 --benches 1 --seconds 0.2 --out ${RUN_AGAINST_BENCH}")
 ruda_cli_test(cli.eval_out_refuses_to_overwrite 1 "ruda: error: .*existing.json already exists"
               ${RUDA_BIN} eval --random 1 --out ${CLI_FIXTURES}/existing.json)
 ruda_cli_test(cli.eval_out_unwritable_folder 1 "ruda: error: cannot write /no/such/folder/out.json"

@@ -40,7 +40,8 @@ ctest --test-dir build-minimal --output-on-failure -j"$jobs" \
 # explorer in a browser (its pages' C++: explore_tests and the cli.explore_* refusals). The
 # Python module is not built here (an instrumented module cannot load into python3). `ruda bench
 # --encoder`'s JSON test spends a minute here timing products (the training with a profile runs
-# under the sanitizers in ConvAutoEncoderTest)
+# under the sanitizers in ConvAutoEncoderTest), and tools/run_against_bench.sh only times what
+# other tests run
 stage "tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
 # -O1 -g1: sanitizer builds compile in about half the time of -O2 -g and still give line numbers;
 # without -DNDEBUG, so Eigen's and our assertions are checked too
@@ -50,7 +51,7 @@ cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'cli.mpi_faults|cli.run_fault_injection|cli.run_killed_and_resumed|cli.mpi_sweep|cli.soak|cli.run_dart_|cli.reproduce_small_grid|cli.slurm_sweep|cli.explorer_browser|cli.bench_encoder_json'
+  -E 'cli.mpi_faults|cli.run_fault_injection|cli.run_killed_and_resumed|cli.mpi_sweep|cli.soak|cli.run_dart_|cli.reproduce_small_grid|cli.slurm_sweep|cli.explorer_browser|cli.bench_encoder_json|cli.run_against_bench'
 
 # gcc's libgomp is invisible to ThreadSanitizer; clang with LLVM's libomp and its Archer tool
 # tells TSan about OpenMP's synchronisation
