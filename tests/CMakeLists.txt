@@ -148,6 +148,8 @@ ruda_cli_test(cli.bench_encoder_json 0 "\"machine_gemm_gflop_per_s\".*\"rows\": 
 set(RUN_AGAINST_BENCH ${CMAKE_CURRENT_BINARY_DIR}/run-against-bench)
 ruda_cli_test(cli.run_against_bench 0 "bench before-1 .*bench after-1 .*run / bench .*where it went +evaluation"
               bash -c "rm -rf ${RUN_AGAINST_BENCH} && ${CMAKE_SOURCE_DIR}/tools/run_against_bench.sh --ruda ${RUDA_BIN} --variant rmes --iterations 2 --benches 1 --seconds 0.2 --out ${RUN_AGAINST_BENCH}")
+ruda_cli_test(cli.run_against_bench_ruda_errors 2 "run_against_bench.sh: ruda run failed \\(status 2\\): ruda: error: --iterations"
+              bash -c "rm -rf ${RUN_AGAINST_BENCH}-bad && ${CMAKE_SOURCE_DIR}/tools/run_against_bench.sh --ruda ${RUDA_BIN} --iterations 0 --benches 1 --seconds 0.2 --out ${RUN_AGAINST_BENCH}-bad")
 ruda_cli_test(cli.eval_out_refuses_to_overwrite 1 "ruda: error: .*existing.json already exists"
               ${RUDA_BIN} eval --random 1 --out ${CLI_FIXTURES}/existing.json)
 ruda_cli_test(cli.eval_out_unwritable_folder 1 "ruda: error: cannot write /no/such/folder/out.json"

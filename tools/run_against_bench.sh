@@ -4,7 +4,7 @@
 # bench moves by 10 % within the hour) shows in the spread instead of in the ratio. Prints each
 # bench, their median, the run's evaluations/s over its whole wall time, the ratio to the median
 # (and to the slowest and fastest bench), and where the run's time went (progress.csv).
-# Exit status 0, or 2 on a usage error; ruda's own failures stop it with theirs.
+# Exit status 0, 2 on a usage error; when ruda fails, its status and its last line of output.
 #
 #   tools/run_against_bench.sh [--ruda PATH] [--task T] [--variant V] [--iterations N]
 #                              [--seed S] [--threads T] [--benches K] [--seconds S] [--out DIR]
@@ -41,12 +41,28 @@ if [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
 fi
 mkdir -p "$out"
 
-bench() {  # INDEX
-  "$ruda" bench --threads "$threads" --seconds "$seconds" --json > "$out/bench-$1.json" 2> /dev/null
+# runs ruda, its standard output into OUT and its errors into ERR (the same file when ERR is
+# OUT); on failure says so in one line (ruda's last) and exits with ruda's status
+ruda_to() {  # OUT ERR ARGS...
+  local to=$1 err=$2 rc=0
+  shift 2
+  if [ "$err" = "$to" ]; then
+    "$ruda" "$@" > "$to" 2>&1 || rc=$?
+  else
+    "$ruda" "$@" > "$to" 2> "$err" || rc=$?
+  fi
+  if [ "$rc" != 0 ]; then
+    echo "$0: ruda $1 failed (status $rc): $(tail -n 1 "$err")" >&2
+    exit "$rc"
+  fi
+}
+bench() {  # NAME
+  ruda_to "$out/bench-$1.json" "$out/bench-$1.log" bench --threads "$threads" \
+    --seconds "$seconds" --json
 }
 for ((i = 1; i <= benches; i++)); do bench "before-$i"; done
-"$ruda" run --task "$task" --variant "$variant" --iterations "$iterations" --seed "$seed" \
-  --threads "$threads" --out "$out/run" > "$out/run.log" 2>&1
+ruda_to "$out/run.log" "$out/run.log" run --task "$task" --variant "$variant" \
+  --iterations "$iterations" --seed "$seed" --threads "$threads" --out "$out/run"
 for ((i = 1; i <= benches; i++)); do bench "after-$i"; done
 
 python3 - "$out" <<'EOF'
