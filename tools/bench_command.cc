@@ -258,6 +258,7 @@ int run_encoder(const BenchOptions& o) {
                                 {"layers", layers},
                                 {"lanes_s", r.profile.lanes_s},
                                 {"packing_s", r.profile.packing_s},
+                                {"batch_gradient_s", r.profile.batch_gradient_s},
                                 {"gradient_sum_s", r.profile.gradient_sum_s},
                                 {"optimiser_s", r.profile.optimiser_s},
                                 {"validation_s", r.profile.validation_s},

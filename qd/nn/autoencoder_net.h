@@ -91,13 +91,16 @@ class Sequential {
     run_backward(params, ws, grads);
   }
   // the same with dL/d(output) already in ws.grad. zero_grads: sets the gradients instead, each
-  // layer's slice zeroed just before the layer writes it (while it is about to be in cache)
+  // layer's slice zeroed just before the layer writes it (while it is about to be in cache). A
+  // layer whose scratch has batch_dy leaves its slice as it is (its batch_gradient fills it)
   void run_backward(const S* params, Workspace<S>& ws, S* grads, bool zero_grads = false,
                     LayerTimes* times = nullptr) const {
     for (std::size_t i = layers_.size(); i-- > 0;) {
       timed(times ? &times->backward_s[i] : nullptr, [&] {
         S* g = grads + offsets_[i];
-        if (zero_grads) std::fill(g, g + layers_[i]->parameter_count(), S(0));
+        if (zero_grads && !ws.scratch[i].batch_dy) {
+          std::fill(g, g + layers_[i]->parameter_count(), S(0));
+        }
         layers_[i]->backward(params + offsets_[i], ws.acts[i], ws.acts[i + 1], ws.grad, g,
                              i > 0 ? &ws.next_grad : nullptr, ws.scratch[i]);
       });

@@ -59,9 +59,27 @@ ConvAutoEncoder::ConvAutoEncoder(AutoEncoderConfig config, Rng& rng)
   lane_grads_.assign(config.lanes, Eigen::VectorXf::Zero(params_.size()));
   lane_workspaces_.resize(config.lanes);
   packed_.resize(net_.size());
+  batch_x_.resize(net_.size());
+  batch_dy_.resize(net_.size());
+  thread_buffers_.resize(static_cast<std::size_t>(threads_));
+  Eigen::Index summed_from = 0;
+  const auto add_summed = [&](Eigen::Index end) {
+    for (Eigen::Index lo = summed_from; lo < end; lo += kUpdateBlock) {
+      summed_blocks_.emplace_back(lo, std::min(end - lo, kUpdateBlock));
+    }
+  };
   for (std::size_t i = 0; i < net_.size(); ++i) {
-    if (net_.layer(i).packs_weights()) packing_layers_.push_back(i);
+    const nn::Layer<float>& layer = net_.layer(i);
+    if (layer.packs_weights()) packing_layers_.push_back(i);
+    if (layer.batch_gradient_parts() == 0) continue;
+    batch_gradient_layers_.push_back(i);
+    for (Eigen::Index p = 0; p < layer.batch_gradient_parts(); ++p) {
+      batch_gradient_parts_.emplace_back(i, p);
+    }
+    add_summed(static_cast<Eigen::Index>(net_.offset(i)));
+    summed_from = static_cast<Eigen::Index>(net_.offset(i) + layer.parameter_count());
   }
+  add_summed(params_.size());
 }
 
 void ConvAutoEncoder::set_state(State s) {
@@ -99,9 +117,19 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
   // the weights packed once for the lanes' products (as wide as the first lane), then the
   // gradients of fixed slices, in parallel
   const auto width = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(n / lanes));
-  for (nn::Workspace<float>& ws : lane_workspaces_) {
+  for (std::size_t i : batch_gradient_layers_) {
+    batch_x_[i].resize(net_.layer(i).input_size(), static_cast<Eigen::Index>(n));
+    batch_dy_[i].resize(net_.layer(i).output_size(), static_cast<Eigen::Index>(n));
+  }
+  for (int lane = 0; lane < lanes; ++lane) {
+    nn::Workspace<float>& ws = lane_workspaces_[lane];
     net_.prepare(ws);  // again: the pointers into this object do not survive copying it
     for (std::size_t i : packing_layers_) ws.scratch[i].packed = &packed_[i];
+    for (std::size_t i : batch_gradient_layers_) {
+      ws.scratch[i].batch_x = &batch_x_[i];
+      ws.scratch[i].batch_dy = &batch_dy_[i];
+      ws.scratch[i].batch_column = static_cast<Eigen::Index>(n * lane / lanes);
+    }
   }
   Clock clock(profile != nullptr);
 #pragma omp parallel num_threads(threads_)
@@ -136,6 +164,8 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
   }
   if (profile) profile->lanes_s += clock.lap();
 
+  batch_gradients();
+  if (profile) profile->batch_gradient_s += clock.lap();
   sum_lane_gradients();
   if (profile) profile->gradient_sum_s += clock.lap();
   adam_update();
@@ -146,12 +176,22 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
   return sse;
 }
 
+void ConvAutoEncoder::batch_gradients() {
+  const auto parts = static_cast<std::ptrdiff_t>(batch_gradient_parts_.size());
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+  for (std::ptrdiff_t k = 0; k < parts; ++k) {
+    const auto [i, part] = batch_gradient_parts_[static_cast<std::size_t>(k)];
+    net_.layer(i).batch_gradient(batch_x_[i], batch_dy_[i], part,
+                                 lane_grads_[0].data() + net_.offset(i),
+                                 &thread_buffers_[static_cast<std::size_t>(omp_get_thread_num())]);
+  }
+}
+
 void ConvAutoEncoder::sum_lane_gradients() {
-  const auto size = params_.size();
-  const Eigen::Index blocks = (size + kUpdateBlock - 1) / kUpdateBlock;
+  const auto blocks = static_cast<std::ptrdiff_t>(summed_blocks_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (Eigen::Index b = 0; b < blocks; ++b) {
-    const Eigen::Index lo = b * kUpdateBlock, len = std::min(size - lo, kUpdateBlock);
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    const auto [lo, len] = summed_blocks_[static_cast<std::size_t>(b)];
     auto g = lane_grads_[0].segment(lo, len);
     for (std::size_t lane = 1; lane < lane_grads_.size(); ++lane) {
       g += lane_grads_[lane].segment(lo, len);
@@ -283,8 +323,9 @@ void ConvAutoEncoder::finish_profile(const TrainingReport& report,
   }
   profile.epochs = report.epochs;
   profile.total_s = report.seconds;
-  profile.other_s = report.seconds - profile.packing_s - profile.lanes_s - profile.gradient_sum_s -
-                    profile.optimiser_s - profile.validation_s;
+  profile.other_s = report.seconds - profile.packing_s - profile.lanes_s -
+                    profile.batch_gradient_s - profile.gradient_sum_s - profile.optimiser_s -
+                    profile.validation_s;
 }
 
 RowMatrix ConvAutoEncoder::encode(const RowMatrix& observations) const {

@@ -7,17 +7,24 @@
 // (or after max_epochs) and keep the best weights. Weights and Adam's state carry over between
 // trainings.
 //
-// Determinism: a mini-batch is cut into `lanes` fixed slices whose gradients are computed in
-// parallel and summed in slice order, and Eigen runs single-threaded inside each, so the result
+// Determinism: a mini-batch is cut into `lanes` fixed slices whose forward and backward passes
+// run in parallel, the convolutions' gradients summed over the slices in slice order; the Linear
+// layers' weight gradients are products over the whole mini-batch, cut into fixed parts
+// (Layer::batch_gradient) run in parallel. Eigen runs single-threaded inside each, so the result
 // does not depend on the number of threads.
 //
 // Speed: the lanes keep their buffers from one step to the next, the Linear layers' weights are
 // packed once a step for all the lanes' products (nn/packed_product.h), and the gradient sum and
 // Adam run over blocks of parameters in parallel; none of it changes a bit of the results (the
-// tests in tests/qd/nn compare them). train(observations, rng, &profile) says where the time goes.
+// tests in tests/qd/nn compare them). The Linear layers' gradients over the whole mini-batch
+// (their product's depth the 128 samples, not a lane's 16, and no sum over the lanes of their
+// 1.6 million weights) add the samples' terms in another order than the lanes did: README
+// "Speed" measures what that changed. train(observations, rng, &profile) says where the time
+// goes.
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "qd/encoder.h"
@@ -83,8 +90,11 @@ class ConvAutoEncoder : public Encoder {
   // one Adam step on the rows [begin, end) of order; returns the summed squared error
   double step(const RowMatrix& scaled, const std::vector<Eigen::Index>& order, std::size_t begin,
               std::size_t end, nn::TrainingProfile* profile);
-  // the lanes' gradients summed in lane order into lane 0's, element ranges in parallel
+  // the lanes' gradients summed in lane order into lane 0's, element ranges in parallel (those
+  // of the layers computing theirs over the batch left out)
   void sum_lane_gradients();
+  // the batch-gradient layers' parts, in parallel, into lane 0's gradient
+  void batch_gradients();
   // Adam on the summed gradient, element ranges in parallel
   void adam_update();
   // empties the profile and the lanes' timers; adds the lanes' timers and the totals to it
@@ -107,6 +117,14 @@ class ConvAutoEncoder : public Encoder {
   std::vector<nn::LayerTimes> lane_times_;        // one per lane, when profiling
   std::vector<std::size_t> packing_layers_;       // the layers whose weights are packed for a step
   std::vector<nn::PackedWeights<float>> packed_;  // one per layer, for the packing layers
+  // the layers computing their weight gradient over the mini-batch (batch_gradient_parts() > 0),
+  // each (layer, part) of them, and per layer the mini-batch's inputs and dL/dy the lanes fill
+  std::vector<std::size_t> batch_gradient_layers_;
+  std::vector<std::pair<std::size_t, Eigen::Index>> batch_gradient_parts_;
+  std::vector<Mat> batch_x_, batch_dy_;
+  std::vector<nn::GemmBuffers<float>> thread_buffers_;  // one per thread, for those products
+  // the element ranges of the lane gradients' sum: the other layers', in blocks
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> summed_blocks_;
 };
 
 }  // namespace ruda

@@ -31,12 +31,17 @@ using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 // buffers a layer fills in its forward pass and reads in its backward pass (the unrolled input
 // of a convolution), and reuses from one call to the next. When set: buffers, the matrix
 // products' packing buffers (shared by the layers of a pass); packed, the layer's weights packed
-// for the current parameters (shared by the lanes of a step)
+// for the current parameters (shared by the lanes of a step); batch_x and batch_dy, for a layer
+// with batch_gradient_parts() > 0, the mini-batch's inputs and dL/dy, into which its backward
+// pass copies its own at column batch_column instead of computing dL/dparams (batch_gradient
+// does, once for the whole mini-batch)
 template <typename S>
 struct LayerScratch {
   Mat<S> a, b, c, t;
   GemmBuffers<S>* buffers = nullptr;
   const PackedWeights<S>* packed = nullptr;
+  Mat<S>*batch_x = nullptr, *batch_dy = nullptr;
+  Eigen::Index batch_column = 0;
 };
 
 template <typename S>
@@ -57,6 +62,13 @@ class Layer {
   virtual bool packs_weights() const { return false; }
   virtual void pack_weights(const S* /*params*/, Eigen::Index /*cols*/,
                             PackedWeights<S>& /*packed*/) const {}
+  // layers whose dL/dparams can be computed apart from the backward pass, over a whole
+  // mini-batch at once: the number of independent parts it is cut into (0: it cannot), and part
+  // `part` of dL/dparams, set (not added) from the mini-batch's inputs x and dL/dy. Each part is
+  // one product of the same shape whatever the number of threads running the parts
+  virtual Eigen::Index batch_gradient_parts() const { return 0; }
+  virtual void batch_gradient(const Mat<S>& /*x*/, const Mat<S>& /*dy*/, Eigen::Index /*part*/,
+                              S* /*grads*/, GemmBuffers<S>* /*buffers*/) const {}
 
   // y = f(x; params), keeping in scratch what the backward pass needs
   void forward(const S* params, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& scratch) const {
@@ -106,6 +118,28 @@ class Linear : public Layer<S> {
     packed.forward.pack(p, out_, in_, out_, cols);
     packed.backward.pack(p, in_, out_, out_, cols);
   }
+  // dW = dy x^T over the mini-batch (depth: its samples), cut along W's longer side into parts
+  // of kGradientPart rows or columns; the bias's gradient with part 0
+  Eigen::Index batch_gradient_parts() const override {
+    return (std::max(in_, out_) + kGradientPart - 1) / kGradientPart;
+  }
+  void batch_gradient(const Mat<S>& x, const Mat<S>& dy, Eigen::Index part, S* g,
+                      GemmBuffers<S>* buffers) const override {
+    Eigen::Map<Mat<S>> gw(g, out_, in_);
+    const Eigen::Index first = part * kGradientPart;
+    if (in_ >= out_) {
+      const Eigen::Index cols = std::min(kGradientPart, in_ - first);
+      product(buffers, dy, x.middleRows(first, cols).transpose(), gw.middleCols(first, cols),
+              false);
+    } else {
+      const Eigen::Index rows = std::min(kGradientPart, out_ - first);
+      product(buffers, dy.middleRows(first, rows), x.transpose(), gw.middleRows(first, rows),
+              false);
+    }
+    if (part == 0) {
+      Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>>(g + in_ * out_, out_) = dy.rowwise().sum();
+    }
+  }
 
  private:
   void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
@@ -118,10 +152,15 @@ class Linear : public Layer<S> {
   }
   void do_backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g, Mat<S>* dx,
                    LayerScratch<S>& s) const override {
-    Eigen::Map<Mat<S>> gw(g, out_, in_);
-    Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + in_ * out_, out_);
-    product(s.buffers, dy, x.transpose(), gw, true);
-    gb += dy.rowwise().sum();
+    if (s.batch_dy) {
+      s.batch_x->middleCols(s.batch_column, x.cols()) = x;
+      s.batch_dy->middleCols(s.batch_column, dy.cols()) = dy;
+    } else {
+      Eigen::Map<Mat<S>> gw(g, out_, in_);
+      Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + in_ * out_, out_);
+      product(s.buffers, dy, x.transpose(), gw, true);
+      gb += dy.rowwise().sum();
+    }
     if (!dx) return;
     dx->resize(in_, dy.cols());
     if (!s.packed || !s.buffers ||
@@ -134,6 +173,9 @@ class Linear : public Layer<S> {
   Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>> bias(const S* p) const {
     return {p + in_ * out_, out_};
   }
+  // a part of the batch gradient: large enough for Eigen's kernel, small enough that the big
+  // layers give 12 and 13 parts, enough for the threads
+  static constexpr Eigen::Index kGradientPart = 256;
   Eigen::Index in_, out_;
 };
 

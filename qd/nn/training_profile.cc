@@ -47,6 +47,7 @@ std::string format_profile(const TrainingProfile& p) {
   out += line;
   for (auto [name, s] : {std::pair{"weight packing", p.packing_s},
                          {"lanes (wall)", p.lanes_s},
+                         {"batch weight gradients", p.batch_gradient_s},
                          {"gradient sum", p.gradient_sum_s},
                          {"optimiser (Adam)", p.optimiser_s},
                          {"validation", p.validation_s},

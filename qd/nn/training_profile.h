@@ -20,15 +20,16 @@ struct LayerProfile {
 
 struct TrainingProfile {
   std::vector<LayerProfile> layers;  // in the network's order, ReLUs included
-  double lane_other_s = 0;    // thread-seconds in the lanes outside the layers: gathering the
-                              // rows, the loss and its gradient
-  double packing_s = 0;       // wall: packing the Linear layers' weights for the lanes' products
-  double lanes_s = 0;         // wall: the lanes' forward and backward passes, in parallel
-  double gradient_sum_s = 0;  // wall: the lanes' gradients summed in lane order
-  double optimiser_s = 0;     // wall: the Adam update
-  double validation_s = 0;    // wall: the validation loss after each epoch
-  double other_s = 0;         // wall: the rest (scaling, shuffles, keeping the best weights)
-  double total_s = 0;         // wall: the whole training, as TrainingReport::seconds
+  double lane_other_s = 0;      // thread-seconds in the lanes outside the layers: gathering the
+                                // rows, the loss and its gradient
+  double packing_s = 0;         // wall: packing the Linear layers' weights for the lanes' products
+  double lanes_s = 0;           // wall: the lanes' forward and backward passes, in parallel
+  double batch_gradient_s = 0;  // wall: the Linear layers' weight gradients over the batch
+  double gradient_sum_s = 0;    // wall: the lanes' gradients summed in lane order
+  double optimiser_s = 0;       // wall: the Adam update
+  double validation_s = 0;      // wall: the validation loss after each epoch
+  double other_s = 0;           // wall: the rest (scaling, shuffles, keeping the best weights)
+  double total_s = 0;           // wall: the whole training, as TrainingReport::seconds
   int epochs = 0;
   long steps = 0;  // mini-batches
   int threads = 0;

@@ -52,19 +52,24 @@ TEST(ConvAutoEncoderTest, ReconstructionLossFallsOnStructuredData) {
 }
 
 TEST(ConvAutoEncoderTest, TrainingIsIdenticalWhateverTheThreadCount) {
-  RowMatrix encoded[2];
-  for (int threads : {1, 2}) {
-    Rng data_rng(3), rng(4);
-    RowMatrix x = structured_rows(600, data_rng);  // > 500 rows: with validation splits
-    AutoEncoderConfig c = small_config(threads);
-    c.max_epochs = 5;
-    ConvAutoEncoder ae(c, rng);
-    ae.train(x, rng);
-    encoded[threads - 1] = ae.encode(x);
+  // hidden 300: the Linear layers' batch gradients in two parts each, run by either thread
+  for (int hidden : {16, 300}) {
+    RowMatrix encoded[2];
+    for (int threads : {1, 2}) {
+      Rng data_rng(3), rng(4);
+      RowMatrix x = structured_rows(600, data_rng);  // > 500 rows: with validation splits
+      AutoEncoderConfig c = small_config(threads);
+      c.shape.hidden = hidden;
+      c.max_epochs = 5;
+      ConvAutoEncoder ae(c, rng);
+      ae.train(x, rng);
+      encoded[threads - 1] = ae.encode(x);
+    }
+    ASSERT_EQ(encoded[0].size(), encoded[1].size());
+    EXPECT_EQ(std::memcmp(encoded[0].data(), encoded[1].data(), encoded[0].size() * sizeof(double)),
+              0)
+        << "hidden " << hidden;
   }
-  ASSERT_EQ(encoded[0].size(), encoded[1].size());
-  EXPECT_EQ(std::memcmp(encoded[0].data(), encoded[1].data(), encoded[0].size() * sizeof(double)),
-            0);
 }
 
 TEST(ConvAutoEncoderTest, WeightsCarryOverBetweenTrainings) {
@@ -205,13 +210,15 @@ TEST(ConvAutoEncoderTest, ProfileTimesEveryPartAndChangesNoResult) {
     EXPECT_GT(l.forward_s, 0) << l.name;
     EXPECT_GT(l.backward_s, 0) << l.name;
   }
-  for (double part : {profile.packing_s, profile.lanes_s, profile.gradient_sum_s,
-                      profile.optimiser_s, profile.validation_s, profile.other_s}) {
+  for (double part :
+       {profile.packing_s, profile.lanes_s, profile.batch_gradient_s, profile.gradient_sum_s,
+        profile.optimiser_s, profile.validation_s, profile.other_s}) {
     EXPECT_GT(part, 0);
   }
   EXPECT_DOUBLE_EQ(profile.total_s, reports[1].seconds);
-  const double parts = profile.packing_s + profile.lanes_s + profile.gradient_sum_s +
-                       profile.optimiser_s + profile.validation_s + profile.other_s;
+  const double parts = profile.packing_s + profile.lanes_s + profile.batch_gradient_s +
+                       profile.gradient_sum_s + profile.optimiser_s + profile.validation_s +
+                       profile.other_s;
   EXPECT_NEAR(parts, profile.total_s, 1e-9);
   // with one thread the lanes' layers and their own work are the lanes' wall time, less the
   // clock reads and loop around them

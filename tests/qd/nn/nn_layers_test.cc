@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -315,6 +316,59 @@ TEST(NnLayersTest, ScratchBuffersAndPackedWeightsChangeNoBit) {
   check_scratch_paths(Linear<double>(40, 30), 6, rng);
   check_scratch_paths(Conv1d<double>(3, 5, 3, 11), 3, rng);
   check_scratch_paths(ConvTranspose1d<double>(5, 3, 3, 9), 3, rng);
+}
+
+// a Linear layer's backward pass with batch matrices copies its x and dL/dy into them at its
+// column and leaves dL/dparams to batch_gradient; the parts, in any order, are then the
+// gradient over the whole batch, each element set once
+void check_batch_gradient(const Linear<double>& layer, Eigen::Index lanes, Rng& rng) {
+  const Eigen::Index width = 8, n = lanes * width;
+  const V p = random_matrix(static_cast<Eigen::Index>(layer.parameter_count()), 1, rng);
+  const M x = random_matrix(layer.input_size(), n, rng);
+  const M dy = random_matrix(layer.output_size(), n, rng);
+  M y, dx_whole;
+  layer.forward(p.data(), x, y);
+  V whole = V::Zero(p.size());
+  layer.backward(p.data(), x, y, dy, whole.data(), &dx_whole);
+
+  M batch_x(x.rows(), n), batch_dy(dy.rows(), n);
+  V untouched = V::Constant(p.size(), 7.0);
+  for (Eigen::Index lane = 0; lane < lanes; ++lane) {
+    LayerScratch<double> s;
+    s.batch_x = &batch_x;
+    s.batch_dy = &batch_dy;
+    s.batch_column = lane * width;
+    const M xl = x.middleCols(lane * width, width), dyl = dy.middleCols(lane * width, width);
+    M yl, dxl;
+    layer.forward(p.data(), xl, yl, s);
+    layer.backward(p.data(), xl, yl, dyl, untouched.data(), &dxl, s);
+    EXPECT_TRUE(dxl.isApprox(dx_whole.middleCols(lane * width, width), 1e-14)) << layer.name();
+  }
+  EXPECT_TRUE((untouched.array() == 7.0).all()) << layer.name();
+  EXPECT_TRUE(same_bits(batch_x, x)) << layer.name();
+  EXPECT_TRUE(same_bits(batch_dy, dy)) << layer.name();
+
+  const Eigen::Index parts = layer.batch_gradient_parts();
+  ASSERT_GE(parts, 1);
+  V forward = V::Constant(p.size(), std::nan("")), backward = forward;
+  GemmBuffers<double> buffers;
+  for (Eigen::Index k = 0; k < parts; ++k) {
+    layer.batch_gradient(batch_x, batch_dy, k, forward.data(), &buffers);
+    layer.batch_gradient(batch_x, batch_dy, parts - 1 - k, backward.data(), nullptr);
+  }
+  EXPECT_FALSE(forward.array().isNaN().any()) << layer.name();
+  EXPECT_TRUE(same_bits(forward, backward)) << layer.name();
+  EXPECT_TRUE(forward.isApprox(whole, 1e-13)) << layer.name();
+}
+
+TEST(NnLayersTest, LinearBatchGradientIsTheGradientOverTheBatch) {
+  Rng rng(10);
+  check_batch_gradient(Linear<double>(600, 40), 3, rng);  // parts of W's columns: 256, 256, 88
+  check_batch_gradient(Linear<double>(30, 700), 2, rng);  // parts of W's rows
+  check_batch_gradient(Linear<double>(5, 4), 1, rng);     // one part
+  EXPECT_EQ(Linear<float>(3328, 256).batch_gradient_parts(), 13);
+  EXPECT_EQ(Linear<float>(256, 3072).batch_gradient_parts(), 12);
+  EXPECT_EQ(Conv1d<float>(18, 128, 3, 30).batch_gradient_parts(), 0);
 }
 
 TEST(NnLayersTest, LayersHaveNames) {
