@@ -6,30 +6,33 @@
 // one flat vector owned by the network; a layer sees its slice (weights first, then biases).
 // Templated on the scalar: float for training, double for the gradient checks in tests.
 //
-// The convolutions are matrix products on unrolled inputs; the unrolling and the reshaping
-// around the products copy contiguous runs or transpose in registers, and the buffers live in a
-// LayerScratch the caller keeps, so a training step allocates nothing. The products are Eigen's,
-// bit for bit, whether through Eigen or through product() and PackedLhs (packed_product.h), and
-// every sum of several terms into one element adds them in the same order as before these
-// buffers existed (the tests compare both ways, bit for bit).
+// The convolutions are matrix products on unrolled inputs, or, for kernels of 3 between wide
+// layers (the paper's 128 -> 128 ones), Winograd's F(4, 3) (winograd.h: about half the
+// multiply-adds, another rounding); the unrolling and the reshaping around the products copy
+// contiguous runs or transpose in registers, and the buffers live in a LayerScratch the caller
+// keeps, so a training step allocates nothing. The products are Eigen's, bit for bit, whether
+// through Eigen or through product() and PackedLhs (packed_product.h), and every sum of several
+// terms into one element adds them in the same order with or without these buffers (the tests
+// compare both ways, bit for bit).
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "qd/nn/packed_product.h"
+#include "qd/nn/transpose.h"
+#include "qd/nn/winograd.h"
 
 namespace ruda::nn {
 
-template <typename S>
-using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-
 // buffers a layer fills in its forward pass and reads in its backward pass (the unrolled input
-// of a convolution), and reuses from one call to the next. When set: buffers, the matrix
+// of a convolution; a Winograd convolution's transformed weights u when none are packed, and
+// du their gradient), and reuses from one call to the next. When set: buffers, the matrix
 // products' packing buffers (shared by the layers of a pass); packed, the layer's weights packed
 // for the current parameters (shared by the lanes of a step); batch_x and batch_dy, for a layer
 // with batch_gradient_parts() > 0, the mini-batch's inputs and dL/dy, into which its backward
@@ -37,7 +40,7 @@ using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 // does, once for the whole mini-batch)
 template <typename S>
 struct LayerScratch {
-  Mat<S> a, b, c, t;
+  Mat<S> a, b, c, t, u, du;
   GemmBuffers<S>* buffers = nullptr;
   const PackedWeights<S>* packed = nullptr;
   Mat<S>*batch_x = nullptr, *batch_dy = nullptr;
@@ -200,81 +203,85 @@ class Relu : public Layer<S> {
   Eigen::Index size_;
 };
 
-namespace detail {
+// how a convolution computes: automatic picks Winograd's F(4, 3) (winograd.h) for kernels of 3
+// between layers of at least kWinogradChannels channels, where its products are wide enough to
+// gain (the paper's 128 -> 128 layers), and the direct product elsewhere
+enum class ConvAlgorithm { automatic, direct, winograd };
+inline constexpr Eigen::Index kWinogradChannels = 32;
 
-// gcc warns that a template argument of vector type (Eigen's packets) drops its alignment
-// attribute; Eigen silences the same warning in its own headers
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-
-// dst(c, r) = src(r, c), plus bias[r] when given: src a rows x cols column-major block with
-// leading dimension lds, dst its transpose with leading dimension ldd. In tiles of one packet
-// square, transposed in registers, so that both sides are read and written contiguously
-template <typename S>
-void transpose(const S* src, Eigen::Index lds, Eigen::Index rows, Eigen::Index cols, S* dst,
-               Eigen::Index ldd, const S* bias = nullptr) {
-  using Eigen::Index;
-  using Packet = typename Eigen::internal::packet_traits<S>::type;
-  constexpr Index w = Eigen::internal::unpacket_traits<Packet>::size;
-  Index r_end = 0, c_end = 0;
-  if constexpr (w > 1) {
-    r_end = rows - rows % w;
-    c_end = cols - cols % w;
-    for (Index c0 = 0; c0 < c_end; c0 += w) {
-      for (Index r0 = 0; r0 < r_end; r0 += w) {
-        Eigen::internal::PacketBlock<Packet, w> tile;
-        for (Index q = 0; q < w; ++q)
-          tile.packet[q] = Eigen::internal::ploadu<Packet>(src + r0 + (c0 + q) * lds);
-        Eigen::internal::ptranspose(tile);
-        for (Index q = 0; q < w; ++q) {
-          if (bias) {
-            tile.packet[q] =
-                Eigen::internal::padd(tile.packet[q], Eigen::internal::pset1<Packet>(bias[r0 + q]));
-          }
-          Eigen::internal::pstoreu(dst + c0 + (r0 + q) * ldd, tile.packet[q]);
-        }
-      }
-    }
+inline bool uses_winograd(ConvAlgorithm a, Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k) {
+  if (a == ConvAlgorithm::winograd && k != winograd::kTaps) {
+    throw std::invalid_argument("Winograd's F(4, 3) needs a kernel of 3, not " + std::to_string(k));
   }
-  // the edges: the last rows % w rows, then the last cols % w columns
-  auto one = [&](Index r, Index c) {
-    dst[c + r * ldd] = bias ? src[r + c * lds] + bias[r] : src[r + c * lds];
-  };
-  for (Index c = 0; c < c_end; ++c)
-    for (Index r = r_end; r < rows; ++r) one(r, c);
-  for (Index c = c_end; c < cols; ++c)
-    for (Index r = 0; r < rows; ++r) one(r, c);
+  return a == ConvAlgorithm::winograd || (a == ConvAlgorithm::automatic && k == winograd::kTaps &&
+                                          std::min(c_in, c_out) >= kWinogradChannels);
 }
 
-#pragma GCC diagnostic pop
+// a Winograd layer's forward and backward passes around winograd.h's, its transformed weights
+// packed for the lanes when given, else transformed into scratch u at every forward pass
+template <typename S>
+const S* winograd_weights(const winograd::Correlation& c, const S* p, LayerScratch<S>& s) {
+  if (s.packed && s.packed->transformed.size() > 0) return s.packed->transformed.data();
+  winograd::transform_weights(c, p, s.u);
+  return s.u.data();
+}
+template <typename S>
+const S* winograd_weights_used(const LayerScratch<S>& s) {
+  return s.packed && s.packed->transformed.size() > 0 ? s.packed->transformed.data() : s.u.data();
+}
 
-}  // namespace detail
+// a convolution's bias gradient: each channel's dL/dy summed over its steps, sample by sample
+template <typename S>
+void add_bias_gradient(const Mat<S>& dy, S* gb, Eigen::Index channels, Eigen::Index length) {
+  for (Eigen::Index n = 0; n < dy.cols(); ++n)
+    for (Eigen::Index o = 0; o < channels; ++o)
+      gb[o] += dy.col(n).segment(o * length, length).sum();
+}
 
 // 1-D convolution, stride 1, no padding: (c_in x length) -> (c_out x length - k + 1);
 // W (c_out x c_in * k) with W(o, i * k + j) the weight of input channel i at offset j.
 // As a product: z = W patches, patches (c_in k x l_out batch) with column b l_out + t the
 // inputs sample b's output at time t sees. Scratch a keeps patches transposed (each of its
 // columns is then a run of an input channel, copied whole), b the product, c dL/dpatches, t a
-// sample's block of it transposed
+// sample's block of it transposed. With Winograd's F(4, 3): a keeps the transformed input, b
+// the products, c their dL/dV, t a sample's steps (winograd.h)
 template <typename S>
 class Conv1d : public Layer<S> {
  public:
-  Conv1d(Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k, Eigen::Index length)
-      : c_in_(c_in), c_out_(c_out), k_(k), l_in_(length), l_out_(length - k + 1) {}
+  Conv1d(Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k, Eigen::Index length,
+         ConvAlgorithm algorithm = ConvAlgorithm::automatic)
+      : c_in_(c_in),
+        c_out_(c_out),
+        k_(k),
+        l_in_(length),
+        l_out_(length - k + 1),
+        winograd_(uses_winograd(algorithm, c_in, c_out, k)),
+        // K(o, i, j) = W(o, i k + j)
+        correlation_{c_in, c_out, l_in_, l_out_, 0, {1, k * c_out, c_out, 0}} {}
   std::string name() const override {
     return "Conv1d " + std::to_string(c_in_) + "->" + std::to_string(c_out_) + " k" +
-           std::to_string(k_);
+           std::to_string(k_) + (winograd_ ? " F(4,3)" : "");
   }
   std::size_t parameter_count() const override { return c_out_ * c_in_ * k_ + c_out_; }
   Eigen::Index input_size() const override { return c_in_ * l_in_; }
   Eigen::Index output_size() const override { return c_out_ * l_out_; }
   Eigen::Index fan_in() const override { return c_in_ * k_; }
   double multiply_adds() const override {
+    if (winograd_) return correlation_.multiply_adds();
     return static_cast<double>(c_out_) * c_in_ * k_ * l_out_;
+  }
+  bool packs_weights() const override { return winograd_; }
+  void pack_weights(const S* p, Eigen::Index, PackedWeights<S>& packed) const override {
+    if (winograd_) winograd::transform_weights(correlation_, p, packed.transformed);
   }
 
  private:
   void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
+    if (winograd_) {
+      winograd::forward(correlation_, winograd_weights(correlation_, p, s), bias(p), x, y, s.a, s.b,
+                        s.t, s.buffers);
+      return;
+    }
     const Eigen::Index batch = x.cols();
     unroll(x, s.a);
     s.b.resize(c_out_, l_out_ * batch);
@@ -290,6 +297,12 @@ class Conv1d : public Layer<S> {
   void do_backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g, Mat<S>* dx,
                    LayerScratch<S>& s) const override {
     const Eigen::Index batch = x.cols();
+    if (winograd_) {
+      winograd::backward(correlation_, winograd_weights_used(s), s.a, dy, g, dx, s.b, s.c, s.du,
+                         s.t, s.buffers);
+      add_bias_gradient(dy, g + c_out_ * c_in_ * k_, c_out_, l_out_);
+      return;
+    }
     // dz (c_out x l_out batch) in scratch b, which held z
     Mat<S>& dz = s.b;
     dz.resize(c_out_, l_out_ * batch);
@@ -330,31 +343,57 @@ class Conv1d : public Layer<S> {
               x.col(n).segment(i * l_in_ + j, l_out_);
   }
   Eigen::Map<const Mat<S>> weights(const S* p) const { return {p, c_out_, c_in_ * k_}; }
+  const S* bias(const S* p) const { return p + c_out_ * c_in_ * k_; }
   Eigen::Index c_in_, c_out_, k_, l_in_, l_out_;
+  bool winograd_;
+  winograd::Correlation correlation_;
 };
 
 // 1-D transposed convolution, stride 1, no padding: (c_in x length) -> (c_out x length + k - 1);
 // W (c_out * k x c_in) with W(o * k + j, i) the weight from input channel i to output channel o
 // at offset j: y(o, t + j) += W(o * k + j, i) x(i, t). As a product: cols = W xr, xr
 // (c_in x l_in batch) the input by channel. Scratch a keeps xr transposed (each column a
-// channel, copied whole), b the product, c dL/dxr, t a sample's block transposed
+// channel, copied whole), b the product, c dL/dxr, t a sample's block transposed. With
+// Winograd's F(4, 3), the correlation of x padded by k - 1 with the kernel flipped, scratch as
+// for Conv1d
 template <typename S>
 class ConvTranspose1d : public Layer<S> {
  public:
-  ConvTranspose1d(Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k, Eigen::Index length)
-      : c_in_(c_in), c_out_(c_out), k_(k), l_in_(length), l_out_(length + k - 1) {}
+  ConvTranspose1d(Eigen::Index c_in, Eigen::Index c_out, Eigen::Index k, Eigen::Index length,
+                  ConvAlgorithm algorithm = ConvAlgorithm::automatic)
+      : c_in_(c_in),
+        c_out_(c_out),
+        k_(k),
+        l_in_(length),
+        l_out_(length + k - 1),
+        winograd_(uses_winograd(algorithm, c_in, c_out, k)),
+        // y(o, s) = sum_i sum_j' W(o k + k - 1 - j', i) x(i, s + j' - (k - 1)): a correlation
+        // with the kernel flipped, K(o, i, j') = W(o k + k - 1 - j', i)
+        correlation_{c_in, c_out, l_in_, l_out_, k - 1, {k, k * c_out, -1, k - 1}} {}
   std::string name() const override {
     return "ConvTranspose1d " + std::to_string(c_in_) + "->" + std::to_string(c_out_) + " k" +
-           std::to_string(k_);
+           std::to_string(k_) + (winograd_ ? " F(4,3)" : "");
   }
   std::size_t parameter_count() const override { return c_out_ * k_ * c_in_ + c_out_; }
   Eigen::Index input_size() const override { return c_in_ * l_in_; }
   Eigen::Index output_size() const override { return c_out_ * l_out_; }
   Eigen::Index fan_in() const override { return c_in_ * k_; }
-  double multiply_adds() const override { return static_cast<double>(c_out_) * k_ * c_in_ * l_in_; }
+  double multiply_adds() const override {
+    if (winograd_) return correlation_.multiply_adds();
+    return static_cast<double>(c_out_) * k_ * c_in_ * l_in_;
+  }
+  bool packs_weights() const override { return winograd_; }
+  void pack_weights(const S* p, Eigen::Index, PackedWeights<S>& packed) const override {
+    if (winograd_) winograd::transform_weights(correlation_, p, packed.transformed);
+  }
 
  private:
   void do_forward(const S* p, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& s) const override {
+    if (winograd_) {
+      winograd::forward(correlation_, winograd_weights(correlation_, p, s), p + c_out_ * k_ * c_in_,
+                        x, y, s.a, s.b, s.t, s.buffers);
+      return;
+    }
     const Eigen::Index batch = x.cols(), rows = c_out_ * k_;
     by_channel(x, s.a);
     s.b.resize(rows, l_in_ * batch);
@@ -377,10 +416,12 @@ class ConvTranspose1d : public Layer<S> {
   void do_backward(const S* p, const Mat<S>& x, const Mat<S>&, const Mat<S>& dy, S* g, Mat<S>* dx,
                    LayerScratch<S>& s) const override {
     const Eigen::Index batch = x.cols(), rows = c_out_ * k_;
-    Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + c_out_ * k_ * c_in_, c_out_);
-    for (Eigen::Index n = 0; n < batch; ++n)
-      for (Eigen::Index o = 0; o < c_out_; ++o)
-        gb[o] += dy.col(n).segment(o * l_out_, l_out_).sum();
+    add_bias_gradient(dy, g + c_out_ * k_ * c_in_, c_out_, l_out_);
+    if (winograd_) {
+      winograd::backward(correlation_, winograd_weights_used(s), s.a, dy, g, dx, s.b, s.c, s.du,
+                         s.t, s.buffers);
+      return;
+    }
     // dcols (c_out k x l_in batch) in scratch b, which held the product: per sample, the runs
     // of dy each weight row sees, then transposed
     Mat<S>& dcols = s.b;
@@ -415,6 +456,8 @@ class ConvTranspose1d : public Layer<S> {
   }
   Eigen::Map<const Mat<S>> weights(const S* p) const { return {p, c_out_ * k_, c_in_}; }
   Eigen::Index c_in_, c_out_, k_, l_in_, l_out_;
+  bool winograd_;
+  winograd::Correlation correlation_;
 };
 
 }  // namespace ruda::nn

@@ -21,6 +21,8 @@
 namespace ruda::nn {
 
 template <typename S>
+using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+template <typename S>
 using AlignedVector = std::vector<S, Eigen::aligned_allocator<S>>;
 
 namespace detail {
@@ -208,11 +210,12 @@ class PackedLhs {
   AlignedVector<S> packed_;
 };
 
-// a layer's weights packed for the lanes of one step: for y = W x and for dx = W^T dy
+// a layer's weights packed for the lanes of one step: for y = W x and for dx = W^T dy,
 template <typename S>
 struct PackedWeights {
   PackedLhs<S, Eigen::ColMajor> forward;
   PackedLhs<S, Eigen::RowMajor> backward;
+  Mat<S> transformed;  // or the weights in another basis (winograd.h's U)
 };
 
 }  // namespace ruda::nn

@@ -239,7 +239,8 @@ TEST(ConvAutoEncoderTest, ProfileTimesEveryPartAndChangesNoResult) {
 
 // the products' operations, counted by hand from each layer's product: (out x in) x (in x 1)
 // for a Linear layer, (c_out x c_in k) x (c_in k x l_out) for a convolution, (c_out k x c_in) x
-// (c_in x l_in) for a transposed one
+// (c_in x l_in) for a transposed one, and 6 products (c_out x c_in) x (c_in x tiles) for one
+// computed with Winograd's F(4, 3), tiles = ceil(l_out / 4)
 TEST(ConvAutoEncoderTest, ProductsCountTheirOperations) {
   std::size_t encoder_layers = 0;
   // small: 960 + 1536 + 1024 + 32 | 32 + 768 + 1152 + 1536 + 960 = 8000 multiply-adds
@@ -247,10 +248,12 @@ TEST(ConvAutoEncoderTest, ProductsCountTheirOperations) {
   EXPECT_DOUBLE_EQ(small.inference_flops(), 2 * 8000.0);
   // training: the forward product, the weight gradient, the input gradient but the first's
   EXPECT_DOUBLE_EQ(small.training_flops(), 2 * (3 * 8000.0 - 960));
-  // the hexapod's: Conv1d 128 x 54 x 28, Conv1d 128 x 384 x 26, Linear 3328 x 256, 256 x 10,
-  // 10 x 256, 256 x 3072, ConvTranspose1d 384 x 128 x 24, 384 x 128 x 26, 54 x 128 x 28
+  // the hexapod's: Conv1d 128 x 54 x 28, Conv1d 128 -> 128 F(4, 3) 6 x 128 x 128 x 7,
+  // Linear 3328 x 256, 256 x 10, 10 x 256, 256 x 3072, ConvTranspose1d 128 -> 128 F(4, 3)
+  // twice (26 and 28 outputs: 7 tiles each), ConvTranspose1d 54 x 128 x 28
+  const double winograd = 6.0 * 128 * 128 * 7;
   const double macs =
-      193536.0 + 1277952 + 851968 + 2560 + 2560 + 786432 + 1179648 + 1277952 + 193536;
+      193536.0 + winograd + 851968 + 2560 + 2560 + 786432 + winograd + winograd + 193536;
   const auto paper = nn::make_autoencoder<float>({}, &encoder_layers);
   EXPECT_DOUBLE_EQ(paper.inference_flops(), 2 * macs);
   EXPECT_DOUBLE_EQ(paper.training_flops(), 2 * (3 * macs - 193536));
