@@ -18,9 +18,10 @@
 // Adam run over blocks of parameters in parallel; none of it changes a bit of the results (the
 // tests in tests/qd/nn compare them). The Linear layers' gradients over the whole mini-batch
 // (their product's depth the 128 samples, not a lane's 16, and no sum over the lanes of their
-// 1.6 million weights) add the samples' terms in another order than the lanes did: README
-// "Speed" measures what that changed. train(observations, rng, &profile) says where the time
-// goes.
+// 1.6 million weights) add the samples' terms in another order than the lanes did, and the
+// 128 -> 128 convolutions compute with Winograd's F(4, 3) (nn/winograd.h), which rounds
+// differently from their direct products: README "Speed" measures what each changed.
+// train(observations, rng, &profile) says where the time goes.
 #pragma once
 
 #include <Eigen/Core>

@@ -4,8 +4,9 @@
 // Four outputs of a channel pair take 12 multiplications directly; F(4, 3) computes them from
 // six transformed inputs and six transformed weights, six multiplications. Over channels a tile
 // of four outputs is then six products, U_xi V_xi for xi = 0..5: U_xi (c_out x c_in) the
-// weights transformed, V_xi (c_in x tiles) the inputs transformed. For the paper's lengths (26
-// and 28 outputs, 7 tiles) that is 0.50-0.54 of the direct products' multiply-adds.
+// weights transformed, V_xi (c_in x tiles) the inputs transformed: 6 T c_out c_in multiply-adds
+// against 3 l_y c_out c_in for a direct correlation (0.54 for the paper's 26 outputs, 7 tiles;
+// against a ConvTranspose1d's direct product, which skips the padding, 0.54-0.58).
 //
 // The same function in exact arithmetic, not in floating point: the sums are taken in another
 // order and the weights are scaled by 1/4, 1/6, 1/12 and 1/24, so the results round
