@@ -140,9 +140,9 @@ ruda_cli_test(cli.eval_random_runs 0 "\"valid\": 3"
               ${RUDA_BIN} eval --random 3 --threads 2 --summary)
 ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\""
               ${RUDA_BIN} bench --threads 2 --seconds 0.2 --json)
-# 600 rows: 450 trained and 150 validated, at 34 209 792 and 11 532 288 operations a row (the
+# 600 rows: 450 trained and 150 validated, at 24 182 784 and 8 189 952 operations a row (the
 # counts ProductsCountTheirOperations checks by hand)
-ruda_cli_test(cli.bench_encoder_json 0 "\"machine_gemm_gflop_per_s\".*\"rows\": 600.*\"share_of_gemm_rate\".*\"training_gflop\": 15.3944064.*\"validation_gflop\": 1.7298432"
+ruda_cli_test(cli.bench_encoder_json 0 "\"machine_gemm_gflop_per_s\".*\"rows\": 600.*\"share_of_gemm_rate\".*\"training_gflop\": 10.8822528.*\"validation_gflop\": 1.2284928"
               ${RUDA_BIN} bench --encoder --rows 600 --epochs 1 --threads 2 --json)
 # the side-by-side measurement of a run against the bench (R-MeS: no encoder to train)
 set(RUN_AGAINST_BENCH ${CMAKE_CURRENT_BINARY_DIR}/run-against-bench)

@@ -217,8 +217,8 @@ inline bool uses_winograd(ConvAlgorithm a, Eigen::Index c_in, Eigen::Index c_out
                                           std::min(c_in, c_out) >= kWinogradChannels);
 }
 
-// a Winograd layer's forward and backward passes around winograd.h's, its transformed weights
-// packed for the lanes when given, else transformed into scratch u at every forward pass
+// the transformed weights a Winograd layer's passes use: those packed once a step for the lanes
+// when given, else transformed into scratch u by every forward pass (where backward finds them)
 template <typename S>
 const S* winograd_weights(const winograd::Correlation& c, const S* p, LayerScratch<S>& s) {
   if (s.packed && s.packed->transformed.size() > 0) return s.packed->transformed.data();
