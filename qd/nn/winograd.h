@@ -163,6 +163,10 @@ void input_gradient_tile(const std::array<const S*, 6>& dv, Index n, S* dd, Inde
 
 #pragma GCC diagnostic pop
 
+// the output channels the weights' transforms take at a time, in buffers on the stack, so that
+// a training step allocates nothing (nn_layers.h)
+constexpr Index kChunk = 64;
+
 // out[0, n) = sum_q m[q] in[q][0, n) over the nonzero m[q], in q order
 template <typename S, std::size_t N>
 void combine(const std::array<S, N>& m, const std::array<const S*, N>& in, Index n, S* out) {
@@ -199,15 +203,17 @@ template <typename S>
 void transform_weights(const Correlation& c, const S* p, Mat<S>& u) {
   const KernelLayout& k = c.kernel;
   u.resize(c.c_out, kPoints * c.c_in);
-  Mat<S> taps(c.c_out, kTaps);
+  S taps[kTaps][detail::kChunk];  // the three taps of up to kChunk output channels
   for (Index i = 0; i < c.c_in; ++i) {
-    for (Index j = 0; j < kTaps; ++j)
-      for (Index o = 0; o < c.c_out; ++o)
-        taps(o, j) = p[k.offset + o * k.o_stride + i * k.i_stride + j * k.j_stride];
-    for (Index xi = 0; xi < kPoints; ++xi) {
-      detail::combine<S, 3>(
-          kG<S>[xi], { taps.col(0).data(), taps.col(1).data(), taps.col(2).data() }, c.c_out,
-          u.col(xi * c.c_in + i).data());
+    for (Index o0 = 0; o0 < c.c_out; o0 += detail::kChunk) {
+      const Index n = std::min(detail::kChunk, c.c_out - o0);
+      for (Index j = 0; j < kTaps; ++j)
+        for (Index o = 0; o < n; ++o)
+          taps[j][o] = p[k.offset + (o0 + o) * k.o_stride + i * k.i_stride + j * k.j_stride];
+      for (Index xi = 0; xi < kPoints; ++xi) {
+        detail::combine<S, 3>(
+            kG<S>[xi], { taps[0], taps[1], taps[2] }, n, u.col(xi * c.c_in + i).data() + o0);
+      }
     }
   }
 }
@@ -296,16 +302,19 @@ void backward(const Correlation& c, const S* u, const Mat<S>& v, const Mat<S>& d
             detail::block(du.data(), c.c_out, c.c_in, xi), false);
   }
   const KernelLayout& k = c.kernel;
-  Eigen::Array<S, Eigen::Dynamic, 1> tap(c.c_out);
+  S tap[detail::kChunk];  // one tap's gradient for up to kChunk output channels
   for (Index i = 0; i < c.c_in; ++i) {
-    std::array<const S*, 6> in;
-    for (Index xi = 0; xi < kPoints; ++xi) in[xi] = du.col(xi * c.c_in + i).data();
-    for (Index j = 0; j < kTaps; ++j) {
-      std::array<S, 6> g_t;  // row j of G^T
-      for (Index xi = 0; xi < kPoints; ++xi) g_t[xi] = kG<S>[xi][j];
-      detail::combine<S, 6>(g_t, in, c.c_out, tap.data());
-      S* gk = g + k.offset + i * k.i_stride + j * k.j_stride;
-      for (Index o = 0; o < c.c_out; ++o) gk[o * k.o_stride] += tap[o];
+    for (Index o0 = 0; o0 < c.c_out; o0 += detail::kChunk) {
+      const Index n = std::min(detail::kChunk, c.c_out - o0);
+      std::array<const S*, 6> in;
+      for (Index xi = 0; xi < kPoints; ++xi) in[xi] = du.col(xi * c.c_in + i).data() + o0;
+      for (Index j = 0; j < kTaps; ++j) {
+        std::array<S, 6> g_t;  // row j of G^T
+        for (Index xi = 0; xi < kPoints; ++xi) g_t[xi] = kG<S>[xi][j];
+        detail::combine<S, 6>(g_t, in, n, tap);
+        S* gk = g + k.offset + i * k.i_stride + j * k.j_stride;
+        for (Index o = 0; o < n; ++o) gk[(o0 + o) * k.o_stride] += tap[o];
+      }
     }
   }
 }
