@@ -1,5 +1,6 @@
 #include "qd/nn/training_profile.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
 
@@ -20,10 +21,13 @@ std::string format_profile(const TrainingProfile& p) {
   const double thread_s = p.lane_thread_s();
   // thread-seconds in the lanes -> milliseconds of wall time per epoch
   const double lane_ms = thread_s > 0 ? 1e3 * p.lanes_s / thread_s / epochs : 0;
+  // the name column as wide as the longest layer name ("ConvTranspose1d 128->128 k3 F(4,3)")
+  int width = 28;
+  for (const LayerProfile& l : p.layers) width = std::max(width, static_cast<int>(l.name.size()));
   std::string out;
-  char line[160];
+  char line[200];
   auto row = [&](const char* name, double fwd_ms, double bwd_ms) {
-    std::snprintf(line, sizeof line, "  %-28s %10.1f %10.1f %10.1f\n", name, fwd_ms, bwd_ms,
+    std::snprintf(line, sizeof line, "  %-*s %10.1f %10.1f %10.1f\n", width, name, fwd_ms, bwd_ms,
                   fwd_ms + bwd_ms);
     out += line;
   };
@@ -31,7 +35,7 @@ std::string format_profile(const TrainingProfile& p) {
                 "training profile: %d epochs, %ld steps, %d threads; ms per epoch\n", p.epochs,
                 p.steps, p.threads);
   out += line;
-  std::snprintf(line, sizeof line, "  %-28s %10s %10s %10s\n", "part", "forward", "backward",
+  std::snprintf(line, sizeof line, "  %-*s %10s %10s %10s\n", width, "part", "forward", "backward",
                 "total");
   out += line;
   double fwd = 0, bwd = 0;
@@ -42,7 +46,7 @@ std::string format_profile(const TrainingProfile& p) {
   }
   row("layers", fwd, bwd);
   const double per_epoch = 1e3 / epochs;
-  std::snprintf(line, sizeof line, "  %-28s %32.1f\n", "lanes: rows, loss",
+  std::snprintf(line, sizeof line, "  %-*s %32.1f\n", width, "lanes: rows, loss",
                 p.lane_other_s * lane_ms);
   out += line;
   for (auto [name, s] : {std::pair{"weight packing", p.packing_s},
@@ -53,7 +57,7 @@ std::string format_profile(const TrainingProfile& p) {
                          {"validation", p.validation_s},
                          {"other", p.other_s},
                          {"total", p.total_s}}) {
-    std::snprintf(line, sizeof line, "  %-28s %32.1f\n", name, s * per_epoch);
+    std::snprintf(line, sizeof line, "  %-*s %32.1f\n", width, name, s * per_epoch);
     out += line;
   }
   std::snprintf(line, sizeof line,

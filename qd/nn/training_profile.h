@@ -22,7 +22,8 @@ struct TrainingProfile {
   std::vector<LayerProfile> layers;  // in the network's order, ReLUs included
   double lane_other_s = 0;      // thread-seconds in the lanes outside the layers: gathering the
                                 // rows, the loss and its gradient
-  double packing_s = 0;         // wall: packing the Linear layers' weights for the lanes' products
+  double packing_s = 0;         // wall: the Linear layers' weights packed and the Winograd
+                                // layers' transformed, once a step for the lanes' products
   double lanes_s = 0;           // wall: the lanes' forward and backward passes, in parallel
   double batch_gradient_s = 0;  // wall: the Linear layers' weight gradients over the batch
   double gradient_sum_s = 0;    // wall: the lanes' gradients summed in lane order

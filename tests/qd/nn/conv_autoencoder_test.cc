@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <sstream>
 #include <vector>
 
 namespace ruda {
@@ -235,6 +236,23 @@ TEST(ConvAutoEncoderTest, ProfileTimesEveryPartAndChangesNoResult) {
   EXPECT_NE(table.find("ConvTranspose1d 8->4 k3"), std::string::npos);
   EXPECT_NE(table.find("optimiser (Adam)"), std::string::npos);
   EXPECT_NE(table.find("GFLOP an epoch"), std::string::npos);
+}
+
+// the table's columns line up whatever the layers' names: the name column is as wide as the
+// longest (the paper's "ConvTranspose1d 128->128 k3 F(4,3)" is wider than the default)
+TEST(ConvAutoEncoderTest, ProfileTableColumnsLineUp) {
+  nn::TrainingProfile profile;
+  profile.epochs = 1;
+  profile.layers = {{"ReLU 256", 1e-3, 2e-3}, {"ConvTranspose1d 128->128 k3 F(4,3)", 3e-3, 4e-3}};
+  profile.lanes_s = profile.lane_thread_s();
+  profile.total_s = 1;
+  std::istringstream table(nn::format_profile(profile));
+  std::string line;
+  std::vector<std::size_t> ends;  // where each row's last column ends
+  std::getline(table, line);      // the title
+  while (std::getline(table, line) && line.rfind("arithmetic", 0) != 0) ends.push_back(line.size());
+  ASSERT_EQ(ends.size(), 13u);  // the header, 2 layers, "layers", 9 other parts
+  for (std::size_t e : ends) EXPECT_EQ(e, ends.front());
 }
 
 // the products' operations, counted by hand from each layer's product: (out x in) x (in x 1)
