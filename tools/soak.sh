@@ -7,7 +7,10 @@
 #            10 % plus a slack (see SLACK_KB below);
 #   speed    evaluations per CPU-second of the process in the last quarter after warm-up at
 #            least 0.85 x the first quarter's (CPU time, so that a neighbour slowing this shared
-#            machine does not read as decay; the wall-clock medians are reported beside it).
+#            machine does not read as decay; the wall-clock medians are reported beside it). When
+#            the last quarter is slower, the run goes on for one more quarter before it is
+#            stopped, and fails only if that quarter is slower too: a neighbour's burst passes,
+#            decay persists.
 # Writes into DIR: soak.csv (elapsed_s, rss_kb, hwm_kb, cpu_ticks, iteration, archive_size,
 # evals_per_s),
 # checkpoints.txt (when run/checkpoint.bin was seen to change), config.json, the run folder run/
@@ -79,6 +82,123 @@ JSON
 # a 30-minute one ~10 KiB per iteration.
 SLACK_KB=8192
 
+# the judge (python3 -c "$judge_py" MODE OUT TARGET MAIN_END ...): "slower" while the run goes
+# on, printing the length of a confirmation quarter when the last quarter ran slower than the
+# first; "full" at the end, printing the report
+read -r -d '' judge_py <<'PY' || true
+import csv, json, statistics, sys, os
+mode, out, target, main_end = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+every = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(out, "soak.csv")))]
+# the judged run: the samples up to main_end; those after it, the confirmation quarter
+rows = [r for r in every if r["elapsed_s"] <= main_end]
+batch = json.load(open(os.path.join(out, "run", "config.json")))["batch_size"]
+clock = os.sysconf("SC_CLK_TCK")
+def per_cpu_second(window):
+    if len(window) < 2 or window[-1]["cpu_ticks"] <= window[0]["cpu_ticks"]:
+        return float("nan")
+    evals = (window[-1]["iteration"] - window[0]["iteration"]) * batch
+    return evals / ((window[-1]["cpu_ticks"] - window[0]["cpu_ticks"]) / clock)
+total = rows[-1]["elapsed_s"] if rows else 0
+target_reached = next((r["elapsed_s"] for r in rows if r["archive_size"] >= 0.9 * target), None)
+warm = max(target_reached if target_reached is not None else total / 3, total / 3)
+post = [r for r in rows if r["elapsed_s"] >= warm]
+# throughput: evaluations per CPU-second of the process in the first and last quarter after
+# warm-up, and (when one was run) in the confirmation quarter after the run
+c_first = c_last = c_confirm = q = float("nan")
+if len(post) >= 4:
+    t_w, t_e = post[0]["elapsed_s"], post[-1]["elapsed_s"]
+    q = (t_e - t_w) / 4
+    c_first = per_cpu_second([r for r in post if r["elapsed_s"] <= t_w + q])
+    c_last = per_cpu_second([r for r in post if r["elapsed_s"] >= t_e - q])
+    extra = [r for r in every if r["elapsed_s"] > main_end]
+    if extra and c_last < 0.85 * c_first:
+        c_confirm = per_cpu_second([r for r in every if r["elapsed_s"] >= extra[-1]["elapsed_s"] - q])
+slower = lambda c: c < 0.85 * c_first  # False for NaN
+if mode == "slower":  # while the run goes on: the length of a confirmation quarter, if one is due
+    if len(rows) >= 8 and slower(c_last):
+        print(f"{q:.1f}")
+    sys.exit(0)
+
+slack_kb, rc, stop_s = int(sys.argv[5]), int(sys.argv[6]), sys.argv[7]
+failures = []
+if rc != 130:
+    failures.append(f"ruda exited with {rc} after SIGINT, expected 130")
+if not os.path.exists(os.path.join(out, "run", "checkpoint.bin")):
+    failures.append("no checkpoint.bin after SIGINT")
+if len(rows) < 8:
+    print(f"soak: FAIL: only {len(rows)} samples: run it longer")
+    sys.exit(1)
+if target_reached is None:
+    failures.append(f"the archive never reached 90% of its target ({0.9 * target:.0f}); largest "
+                    f"{max(r['archive_size'] for r in rows):.0f}")
+if len(post) < 4:
+    failures.append(f"only {len(post)} samples after warm-up: run it longer")
+
+# memory: every sample after warm-up, the confirmation quarter's too
+post_all = [r for r in every if r["elapsed_s"] >= warm]
+peak_rss = max(r["rss_kb"] for r in every)
+peak_hwm = max(r["hwm_kb"] for r in every)
+rss_warm = post[0]["rss_kb"] if post else float("nan")
+rss_end = every[-1]["rss_kb"]
+rss_max_post = max(r["rss_kb"] for r in post_all) if post_all else float("nan")
+checkpoints = [tuple(map(float, l.split())) for l in open(os.path.join(out, "checkpoints.txt"))]
+late = [size for t, size in checkpoints if t >= warm]
+if late:
+    slack_kb += 2 * max(late) / 1024
+limit = rss_warm * 1.10 + slack_kb
+if post_all and rss_max_post > limit:
+    failures.append(f"RSS grew after warm-up: {rss_max_post / 1024:.1f} MiB > "
+                    f"{rss_warm / 1024:.1f} MiB x 1.10 + {slack_kb / 1024:.0f} MiB")
+
+# the wall clock, reported beside: every iteration of progress.csv in the first and last quarter
+# after warm-up (the samples say which iterations those are)
+progress = list(csv.DictReader(open(os.path.join(out, "run", "progress.csv"))))
+rate = {int(p["iteration"]): float(p["evals_per_s"]) for p in progress if p["evals_per_s"]}
+first = last = []
+if len(post) >= 4:
+    def iterations(t_from, t_to):
+        inside = [r["iteration"] for r in post if t_from <= r["elapsed_s"] <= t_to]
+        return (int(min(inside)), int(max(inside))) if inside else (0, -1)
+    a, b = iterations(t_w, t_w + q)
+    c, d = iterations(t_e - q, t_e)
+    first = [v for i, v in rate.items() if a <= i <= b]
+    last = [v for i, v in rate.items() if c <= i <= d]
+m_first = statistics.median(first) if first else float("nan")
+m_last = statistics.median(last) if last else float("nan")
+# the judgement: slower in the last quarter and, when a confirmation quarter followed, in it too
+# (a neighbour's burst passes; decay persists)
+if not first or not last or c_first != c_first or c_last != c_last:
+    failures.append("too few iterations after warm-up to compare throughput")
+elif slower(c_last) and (c_confirm != c_confirm or slower(c_confirm)):
+    failures.append(f"throughput fell: {c_last:.1f} evaluations per CPU-second in the last "
+                    f"quarter < 0.85 x {c_first:.1f} in the first quarter after warm-up"
+                    + (f", and {c_confirm:.1f} in the confirmation quarter" if c_confirm == c_confirm else ""))
+
+iters = int(every[-1]["iteration"]) + 1
+print(f"soak: {every[-1]['elapsed_s']:.0f} s, {iters} iterations, {len(every)} samples; archive target {target}, "
+      + (f"90% reached at {target_reached:.0f} s" if target_reached is not None else "90% never reached")
+      + f"; warm-up ends at {warm:.0f} s; archive at the end {every[-1]['archive_size']:.0f}")
+print(f"  memory: peak RSS {peak_rss / 1024:.1f} MiB (VmHWM {peak_hwm / 1024:.1f} MiB); "
+      f"RSS at warm-up end {rss_warm / 1024:.1f} MiB, highest after {rss_max_post / 1024:.1f} MiB, "
+      f"at the end {rss_end / 1024:.1f} MiB (limit {limit / 1024:.1f} MiB: +10% +{slack_kb / 1024:.0f} MiB"
+      + (f", {len(late)} periodic checkpoint(s) after warm-up" if late else "") + ")")
+print(f"  throughput: {c_first:.1f} evaluations per CPU-second in the first quarter after "
+      f"warm-up, {c_last:.1f} in the last ({c_last / c_first if c_first else float('nan'):.2f}x, "
+      f"at least 0.85x); wall clock: median {m_first:.1f} evals/s over {len(first)} iterations, "
+      f"{m_last:.1f} over {len(last)} ({m_last / m_first if m_first else float('nan'):.2f}x)")
+if c_confirm == c_confirm:
+    print(f"  confirmation quarter (the last one was slower; run {every[-1]['elapsed_s'] - main_end:.0f} s "
+          f"longer): {c_confirm:.1f} evaluations per CPU-second ({c_confirm / c_first:.2f}x)")
+print(f"  stop: SIGINT, exit {rc} after {stop_s} s, checkpoint "
+      + ("written" if os.path.exists(os.path.join(out, "run", "checkpoint.bin")) else "MISSING"))
+low = min((r["archive_size"] for r in post), default=float("nan"))
+if post and low < 0.25 * target:
+    print(f"  warning: after warm-up the archive fell to {low:.0f} elites (target {target}): the run "
+          "stopped exercising a full archive (see threshold in run/progress.csv)")
+print("  verdict: " + ("PASS" if not failures else "FAIL: " + "; ".join(failures)))
+sys.exit(1 if failures else 0)
+PY
+
 "$ruda" run --config "$out/config.json" --out "$out/run" > "$out/ruda.log" 2>&1 < /dev/null &
 pid=$!
 # stopped early (an error, or ^C): let ruda write its checkpoint, then make sure it is gone
@@ -100,9 +220,19 @@ echo "elapsed_s,rss_kb,hwm_kb,cpu_ticks,iteration,archive_size,evals_per_s" > "$
 : > "$out/checkpoints.txt"
 cols=""
 last_ckpt=""
+main_end=""  # elapsed seconds when the judged run ended (set then)
 while :; do
   e=$(elapsed)
-  awk -v e="$e" -v d="$duration" 'BEGIN { exit !(e >= d) }' && break
+  if awk -v e="$e" -v d="$duration" 'BEGIN { exit !(e >= d) }'; then
+    [ -z "$main_end" ] || break  # the confirmation quarter is over
+    main_end=$e
+    # the last quarter slower than the first: one more quarter before judging, so that a
+    # neighbour's burst on this shared machine is told from decay, which persists
+    q=$(python3 -c "$judge_py" slower "$out" "$target" "$main_end") || exit 2
+    [ -n "$q" ] || break
+    echo "soak: the last quarter ran slower than the first: ${q}s more to confirm"
+    duration=$(awk -v e="$e" -v q="$q" 'BEGIN { printf "%.1f", e + q }')
+  fi
   if ! kill -0 "$pid" 2> /dev/null; then
     rc=0
     wait "$pid" || rc=$?
@@ -156,96 +286,4 @@ wait "$pid" || rc=$?
 trap - EXIT
 stop_s=$(awk -v a="$t_stop" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
 
-python3 - "$out" "$target" "$SLACK_KB" "$rc" "$stop_s" <<'PY'
-import csv, json, statistics, sys, os
-out, target, slack_kb, rc, stop_s = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
-rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(out, "soak.csv")))]
-failures = []
-if rc != 130:
-    failures.append(f"ruda exited with {rc} after SIGINT, expected 130")
-if not os.path.exists(os.path.join(out, "run", "checkpoint.bin")):
-    failures.append("no checkpoint.bin after SIGINT")
-if len(rows) < 8:
-    print(f"soak: FAIL: only {len(rows)} samples: run it longer")
-    sys.exit(1)
-total = rows[-1]["elapsed_s"]
-reached = next((r["elapsed_s"] for r in rows if r["archive_size"] >= 0.9 * target), None)
-warm = max(reached if reached is not None else total / 3, total / 3)
-post = [r for r in rows if r["elapsed_s"] >= warm]
-if reached is None:
-    failures.append(f"the archive never reached 90% of its target ({0.9 * target:.0f}); largest "
-                    f"{max(r['archive_size'] for r in rows):.0f}")
-if len(post) < 4:
-    failures.append(f"only {len(post)} samples after warm-up: run it longer")
-
-# memory
-peak_rss = max(r["rss_kb"] for r in rows)
-peak_hwm = max(r["hwm_kb"] for r in rows)
-rss_warm = post[0]["rss_kb"] if post else float("nan")
-rss_end = rows[-1]["rss_kb"]
-rss_max_post = max(r["rss_kb"] for r in post) if post else float("nan")
-checkpoints = [tuple(map(float, l.split())) for l in open(os.path.join(out, "checkpoints.txt"))]
-late = [size for t, size in checkpoints if t >= warm]
-if late:
-    slack_kb += 2 * max(late) / 1024
-limit = rss_warm * 1.10 + slack_kb
-if post and rss_max_post > limit:
-    failures.append(f"RSS grew after warm-up: {rss_max_post / 1024:.1f} MiB > "
-                    f"{rss_warm / 1024:.1f} MiB x 1.10 + {slack_kb / 1024:.0f} MiB")
-
-# throughput: every iteration of progress.csv in the first and last quarter after warm-up (the
-# samples say which iterations those are)
-progress = list(csv.DictReader(open(os.path.join(out, "run", "progress.csv"))))
-rate = {int(p["iteration"]): float(p["evals_per_s"]) for p in progress if p["evals_per_s"]}
-first = last = []
-if len(post) >= 4:
-    t_w, t_e = post[0]["elapsed_s"], post[-1]["elapsed_s"]
-    q = (t_e - t_w) / 4
-    def iterations(t_from, t_to):
-        inside = [r["iteration"] for r in post if t_from <= r["elapsed_s"] <= t_to]
-        return (int(min(inside)), int(max(inside))) if inside else (0, -1)
-    a, b = iterations(t_w, t_w + q)
-    c, d = iterations(t_e - q, t_e)
-    first = [v for i, v in rate.items() if a <= i <= b]
-    last = [v for i, v in rate.items() if c <= i <= d]
-m_first = statistics.median(first) if first else float("nan")
-m_last = statistics.median(last) if last else float("nan")
-# the judgement: evaluations per CPU-second of the process over each quarter
-batch = json.load(open(os.path.join(out, "run", "config.json")))["batch_size"]
-clock = os.sysconf("SC_CLK_TCK")
-def per_cpu_second(window):
-    if len(window) < 2 or window[-1]["cpu_ticks"] <= window[0]["cpu_ticks"]:
-        return float("nan")
-    evals = (window[-1]["iteration"] - window[0]["iteration"]) * batch
-    return evals / ((window[-1]["cpu_ticks"] - window[0]["cpu_ticks"]) / clock)
-c_first = c_last = float("nan")
-if len(post) >= 4:
-    c_first = per_cpu_second([r for r in post if r["elapsed_s"] <= t_w + q])
-    c_last = per_cpu_second([r for r in post if r["elapsed_s"] >= t_e - q])
-if not first or not last or c_first != c_first or c_last != c_last:
-    failures.append("too few iterations after warm-up to compare throughput")
-elif c_last < 0.85 * c_first:
-    failures.append(f"throughput fell: {c_last:.1f} evaluations per CPU-second in the last "
-                    f"quarter < 0.85 x {c_first:.1f} in the first quarter after warm-up")
-
-iters = int(rows[-1]["iteration"]) + 1
-print(f"soak: {total:.0f} s, {iters} iterations, {len(rows)} samples; archive target {target}, "
-      + (f"90% reached at {reached:.0f} s" if reached is not None else "90% never reached")
-      + f"; warm-up ends at {warm:.0f} s; archive at the end {rows[-1]['archive_size']:.0f}")
-print(f"  memory: peak RSS {peak_rss / 1024:.1f} MiB (VmHWM {peak_hwm / 1024:.1f} MiB); "
-      f"RSS at warm-up end {rss_warm / 1024:.1f} MiB, highest after {rss_max_post / 1024:.1f} MiB, "
-      f"at the end {rss_end / 1024:.1f} MiB (limit {limit / 1024:.1f} MiB: +10% +{slack_kb / 1024:.0f} MiB"
-      + (f", {len(late)} periodic checkpoint(s) after warm-up" if late else "") + ")")
-print(f"  throughput: {c_first:.1f} evaluations per CPU-second in the first quarter after "
-      f"warm-up, {c_last:.1f} in the last ({c_last / c_first if c_first else float('nan'):.2f}x, "
-      f"at least 0.85x); wall clock: median {m_first:.1f} evals/s over {len(first)} iterations, "
-      f"{m_last:.1f} over {len(last)} ({m_last / m_first if m_first else float('nan'):.2f}x)")
-print(f"  stop: SIGINT, exit {rc} after {stop_s} s, checkpoint "
-      + ("written" if os.path.exists(os.path.join(out, "run", "checkpoint.bin")) else "MISSING"))
-low = min((r["archive_size"] for r in post), default=float("nan"))
-if post and low < 0.25 * target:
-    print(f"  warning: after warm-up the archive fell to {low:.0f} elites (target {target}): the run "
-          "stopped exercising a full archive (see threshold in run/progress.csv)")
-print("  verdict: " + ("PASS" if not failures else "FAIL: " + "; ".join(failures)))
-sys.exit(1 if failures else 0)
-PY
+python3 -c "$judge_py" full "$out" "$target" "$main_end" "$SLACK_KB" "$rc" "$stop_s"
