@@ -104,16 +104,17 @@ warm = max(target_reached if target_reached is not None else total / 3, total / 
 post = [r for r in rows if r["elapsed_s"] >= warm]
 # throughput: evaluations per CPU-second of the process in the first and last quarter after
 # warm-up, and (when one was run) in the confirmation quarter after the run
+RATIO = 0.85  # the least a later quarter's rate may be, relative to the first's
 c_first = c_last = c_confirm = q = float("nan")
+slower = lambda c: c < RATIO * c_first  # False for NaN
 if len(post) >= 4:
     t_w, t_e = post[0]["elapsed_s"], post[-1]["elapsed_s"]
     q = (t_e - t_w) / 4
     c_first = per_cpu_second([r for r in post if r["elapsed_s"] <= t_w + q])
     c_last = per_cpu_second([r for r in post if r["elapsed_s"] >= t_e - q])
-    extra = [r for r in every if r["elapsed_s"] > main_end]
-    if extra and c_last < 0.85 * c_first:
-        c_confirm = per_cpu_second([r for r in every if r["elapsed_s"] >= extra[-1]["elapsed_s"] - q])
-slower = lambda c: c < 0.85 * c_first  # False for NaN
+    t_end = every[-1]["elapsed_s"]
+    if t_end > main_end and slower(c_last):
+        c_confirm = per_cpu_second([r for r in every if r["elapsed_s"] >= t_end - q])
 if mode == "slower":  # while the run goes on: the length of a confirmation quarter, if one is due
     if len(rows) >= 8 and slower(c_last):
         print(f"{q:.1f}")
@@ -171,7 +172,7 @@ if not first or not last or c_first != c_first or c_last != c_last:
     failures.append("too few iterations after warm-up to compare throughput")
 elif slower(c_last) and (c_confirm != c_confirm or slower(c_confirm)):
     failures.append(f"throughput fell: {c_last:.1f} evaluations per CPU-second in the last "
-                    f"quarter < 0.85 x {c_first:.1f} in the first quarter after warm-up"
+                    f"quarter < {RATIO} x {c_first:.1f} in the first quarter after warm-up"
                     + (f", and {c_confirm:.1f} in the confirmation quarter" if c_confirm == c_confirm else ""))
 
 iters = int(every[-1]["iteration"]) + 1
@@ -184,7 +185,7 @@ print(f"  memory: peak RSS {peak_rss / 1024:.1f} MiB (VmHWM {peak_hwm / 1024:.1f
       + (f", {len(late)} periodic checkpoint(s) after warm-up" if late else "") + ")")
 print(f"  throughput: {c_first:.1f} evaluations per CPU-second in the first quarter after "
       f"warm-up, {c_last:.1f} in the last ({c_last / c_first if c_first else float('nan'):.2f}x, "
-      f"at least 0.85x); wall clock: median {m_first:.1f} evals/s over {len(first)} iterations, "
+      f"at least {RATIO}x); wall clock: median {m_first:.1f} evals/s over {len(first)} iterations, "
       f"{m_last:.1f} over {len(last)} ({m_last / m_first if m_first else float('nan'):.2f}x)")
 if c_confirm == c_confirm:
     print(f"  confirmation quarter (the last one was slower; run {every[-1]['elapsed_s'] - main_end:.0f} s "
