@@ -32,6 +32,7 @@ struct BenchOptions {
   bool encoder = false;
   int rows = 5000;
   int epochs = 5;
+  int batch = 20000;
   bool render = false;
   bool mpi = false, mpi_round = false;
   std::vector<int> ranks = {1, 2, 3};
@@ -244,7 +245,8 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
 }
 
 int run_encoder(const BenchOptions& o) {
-  const EncoderBenchmarkReport r = run_encoder_benchmark(o.rows, o.epochs, o.threads, o.seed);
+  const EncoderBenchmarkReport r =
+      run_encoder_benchmark(o.rows, o.epochs, o.batch, o.threads, o.seed);
   if (o.json) {
     nlohmann::json layers = nlohmann::json::array();
     for (const auto& l : r.profile.layers) {
@@ -253,6 +255,7 @@ int run_encoder(const BenchOptions& o) {
     }
     std::cout << nlohmann::json{{"rows", r.rows},
                                 {"epochs", r.epochs},
+                                {"batch", r.batch},
                                 {"threads", r.threads},
                                 {"epoch_s", r.epoch_s},
                                 {"layers", layers},
@@ -278,8 +281,8 @@ int run_encoder(const BenchOptions& o) {
       "this machine's float product on %d threads (Eigen, 768^3 each): %.1f GFLOP/s; the "
       "training's products ran at %.0f %% of it\n",
       r.threads, r.gemm_flops_per_s / 1e9, 100 * r.gemm_share);
-  std::printf("auto-encoder: %d threads, %d rows, %d epochs: %.3f s an epoch\n", r.threads, r.rows,
-              r.epochs, r.epoch_s);
+  std::printf("auto-encoder: %d threads, %d rows, %d epochs in batches of %d: %.3f s an epoch\n",
+              r.threads, r.rows, r.epochs, r.batch, r.epoch_s);
   return 0;
 }
 
@@ -345,6 +348,10 @@ CommandAction add_bench_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--epochs", o->epochs, "epochs of the --encoder benchmark")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--batch", o->batch,
+                  "the --encoder benchmark's batch (the run's default: the whole training split)")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   sub->add_option("--archive-size", o->archive_size, "elites in the --qd benchmark's archive")
       ->check(CLI::Range(100, 100000))

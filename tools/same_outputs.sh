@@ -5,17 +5,21 @@
 # tree's own path and the build's description are left out; everything else must match.
 # For refactoring: build the old and the new tree with the same flags, then
 #   tools/same_outputs.sh OLD/build/ruda NEW/build/ruda [SCRATCH]
-# prints each file that differs and exits 1 if any does.
+# prints each file that differs and exits 1 if any does. B_CONFIG='{"key": value, ...}' adds keys
+# to the runs' configuration for B only (a new key that restores an earlier behaviour); B's
+# config.json files then differ by those keys.
 set -euo pipefail
 if [ $# -lt 2 ]; then echo "usage: $0 RUDA_A RUDA_B [SCRATCH]" >&2; exit 2; fi
 a_bin=$(realpath "$1"); b_bin=$(realpath "$2")
 scratch=${3:-${TMPDIR:-/tmp}/ruda-same-outputs}
 model=$(cd "$(dirname "$0")/.." && pwd)/models/hexapod.xml
 
-outputs() {  # BINARY FOLDER
-  local ruda=$1 out=$2
+outputs() {  # BINARY FOLDER [EXTRA_CONFIG]
+  local ruda=$1 out=$2 extra=${3:-}
+  [ -n "$extra" ] || extra='{}'
   rm -rf "$out"; mkdir -p "$out"
-  echo '{"batch_size": 16, "target_size": 40, "task_period": 2, "encoder_max_epochs": 3, "refill_period": 3}' > "$out/small.json"
+  echo '{"batch_size": 16, "target_size": 40, "task_period": 2, "encoder_max_epochs": 3, "refill_period": 3}' |
+    jq -c --argjson extra "$extra" '. + $extra' > "$out/small.json"
   "$ruda" eval --random 12 --seed 3 --threads 2 --model "$model" > "$out/eval.json"
   for v in ruda aurora rmes mes hc; do
     "$ruda" run --task forward --variant $v --iterations 6 --seed 1 --threads 2 --model "$model" \
@@ -49,7 +53,7 @@ normalised() {  # FILE ROOT
 }
 
 echo "outputs of $a_bin ..."; outputs "$a_bin" "$scratch/a"
-echo "outputs of $b_bin ..."; outputs "$b_bin" "$scratch/b"
+echo "outputs of $b_bin ..."; outputs "$b_bin" "$scratch/b" "${B_CONFIG:-}"
 status=0 compared=0
 while IFS= read -r f; do
   if [ ! -e "$scratch/b/$f" ]; then echo "only from A: $f"; status=1; continue; fi

@@ -4,9 +4,10 @@
 The network, batch size, optimiser, loss, split and scaling are ruda's (qd/nn/autoencoder_net.h,
 qd/nn/conv_autoencoder.h): Conv1d 18->128 k3, Conv1d 128->128 k3, Linear 3328->256, Linear
 256->10, Linear 10->256, Linear 256->3072, three ConvTranspose1d back to 18 x 30, ReLUs; Adam
-(lr 1e-3), MSE, mini-batches of 128 in a fresh order every epoch, a fresh 75/25 train/validation
-split every epoch, features z-scored once (std + 1e-3). An epoch is the training steps and the
-validation pass. Prints each epoch's seconds and their median.
+(lr 1e-3), MSE, batches of --batch rows in a fresh order every epoch (20000 by default, as a
+ruda run: the whole training split in one step; --batch 128 for ruda's earlier mini-batches), a
+fresh 75/25 train/validation split every epoch, features z-scored once (std + 1e-3). An epoch is
+the training steps and the validation pass. Prints each epoch's seconds and their median.
 
 OpenBLAS built with its own threads (Debian's libopenblas0-pthread) starts them inside
 PyTorch's OpenMP threads: measured here, an epoch took 21-26 s at 2 threads instead of 2.4 s.
@@ -15,10 +16,11 @@ that the threads are PyTorch's (torch.set_num_threads).
 
 ruda's side on the same work (5000 random rows, the same epochs and threads), with where the
 time goes per layer:
-  build/ruda bench --encoder --rows 5000 --epochs 5 --threads 2
+  build/ruda bench --encoder --rows 5000 --epochs 5 --threads 2 [--batch 20000]
 Not part of CI: needs python3-torch (and libopenblas0-pthread or another BLAS).
 
-  tools/torch_autoencoder_epoch.py [--rows 5000] [--epochs 5] [--threads 2] [--npy rows.npy]
+  tools/torch_autoencoder_epoch.py [--rows 5000] [--epochs 5] [--threads 2] [--batch 20000]
+                                   [--npy rows.npy]
 """
 
 import argparse
@@ -36,7 +38,7 @@ def parse_args():
     p.add_argument("--epochs", type=int, default=5)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--blas-threads", type=int, default=1, help="OPENBLAS_NUM_THREADS")
-    p.add_argument("--batch", type=int, default=128)
+    p.add_argument("--batch", type=int, default=20000)
     p.add_argument("--seed", type=int, default=1)
     return p.parse_args()
 

@@ -42,14 +42,26 @@ void shuffle(std::vector<Eigen::Index>& v, Rng& rng) {
 
 }  // namespace
 
+bool validation_error_has_risen(const std::vector<double>& ring, int epoch) {
+  const auto window = static_cast<int>(ring.size());
+  if (epoch + 1 < window) return false;
+  double mean = 0;
+  for (double r : ring) mean += r;
+  mean /= window;
+  return mean > ring[static_cast<std::size_t>((epoch + 1) % window)];
+}
+
 ConvAutoEncoder::ConvAutoEncoder(AutoEncoderConfig config, Rng& rng)
     : config_(config),
       encoder_layers_(0),
       net_(nn::make_autoencoder<float>(config.shape, &encoder_layers_)),
       threads_(config.threads > 0 ? config.threads : omp_get_max_threads()) {
-  if (config.batch_size < 1 || config.lanes < 1 || config.max_epochs < 1 || config.patience < 1) {
-    throw std::invalid_argument("auto-encoder batch size, lanes, epochs and patience must be >= 1");
+  if (config.batch_size < 1 || config.lanes < 1 || config.max_epochs < 1 || config.patience < 1 ||
+      config.window < 1) {
+    throw std::invalid_argument(
+        "auto-encoder batch size, lanes, epochs, patience and window must be >= 1");
   }
+  if (config.max_rows < 2) throw std::invalid_argument("auto-encoder max_rows must be >= 2");
   // Eigen's own threads would make the summation order depend on the thread count
   Eigen::setNbThreads(1);
   params_.resize(static_cast<Eigen::Index>(net_.parameter_count()));
@@ -220,10 +232,11 @@ void ConvAutoEncoder::adam_update() {
   }
 }
 
-double ConvAutoEncoder::loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
-                             Workspaces& workspaces) const {
+ConvAutoEncoder::Errors ConvAutoEncoder::errors(const RowMatrix& scaled,
+                                                const std::vector<Eigen::Index>& rows,
+                                                Workspaces& workspaces) const {
   const std::size_t chunks = (rows.size() + kEncodeChunk - 1) / kEncodeChunk;
-  std::vector<double> sse(chunks, 0.0);
+  std::vector<double> sse(chunks, 0.0), norms(chunks, 0.0);
   workspaces.resize(threads_);
   for (nn::Workspace<float>& ws : workspaces) net_.prepare(ws);
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
@@ -233,10 +246,40 @@ double ConvAutoEncoder::loss(const RowMatrix& scaled, const std::vector<Eigen::I
     columns(scaled, rows, lo, hi, 0, ws.acts[0]);
     net_.run_forward(params_.data(), ws, 0, net_.size());
     sse[c] = (ws.acts.back() - ws.acts[0]).cast<double>().squaredNorm();
+    norms[c] = (ws.acts.back() - ws.acts[0]).cast<double>().colwise().norm().sum();
   }
-  double total = 0;
-  for (double s : sse) total += s;
-  return total / (static_cast<double>(rows.size()) * input_dimension());
+  Errors e;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    e.mean_squared += sse[c];
+    e.mean_row_norm += norms[c];
+  }
+  const auto n = static_cast<double>(rows.size());
+  e.mean_squared /= n * input_dimension();
+  e.mean_row_norm /= n;
+  return e;
+}
+
+double ConvAutoEncoder::train_epoch(const RowMatrix& scaled, const std::vector<Eigen::Index>& order,
+                                    nn::TrainingProfile* profile) {
+  double sse = 0;
+  for (std::size_t b = 0; b < order.size(); b += config_.batch_size) {
+    sse += step(scaled, order, b, std::min(order.size(), b + config_.batch_size), profile);
+    if (profile) ++profile->steps;
+  }
+  if (profile) profile->training_flop += net_.training_flops() * static_cast<double>(order.size());
+  return sse;
+}
+
+ConvAutoEncoder::Errors ConvAutoEncoder::validate(const RowMatrix& scaled,
+                                                  const std::vector<Eigen::Index>& rows,
+                                                  nn::TrainingProfile* profile) {
+  Clock clock(profile != nullptr);
+  const Errors e = errors(scaled, rows, pass_workspaces_);
+  if (profile) {
+    profile->validation_s += clock.lap();
+    profile->validation_flop += net_.inference_flops() * static_cast<double>(rows.size());
+  }
+  return e;
 }
 
 TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng,
@@ -248,13 +291,72 @@ TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng,
   if (observations.rows() < 2) throw std::invalid_argument("training needs two observations");
   if (profile) start_profile(*profile);
   weights_changed();
+  if (config_.reset_optimiser) {
+    adam_m_.setZero();
+    adam_v_.setZero();
+    adam_t_ = 0;
+  }
   scaling_.fit(observations);
   const RowMatrix scaled = scaling_.apply(observations);
-  const auto n = static_cast<std::size_t>(observations.rows());
-  const bool split = static_cast<int>(n) > config_.split_above;
 
   TrainingReport report;
-  report.rows = static_cast<int>(n);
+  report.rows = static_cast<int>(observations.rows());
+  if (config_.stopping == EarlyStopping::kRisingWindow) {
+    train_until_error_rises(scaled, rng, profile, report);
+  } else {
+    train_with_patience(scaled, rng, profile, report);
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (profile) finish_profile(report, *profile);
+  return report;
+}
+
+void ConvAutoEncoder::train_until_error_rises(const RowMatrix& scaled, Rng& rng,
+                                              nn::TrainingProfile* profile,
+                                              TrainingReport& report) {
+  const auto n = static_cast<std::size_t>(scaled.rows());
+  const std::size_t drawn = std::min(n, static_cast<std::size_t>(config_.max_rows));
+  std::vector<Eigen::Index> all(n), train_rows, validation_rows;
+  std::iota(all.begin(), all.end(), 0);
+  // the lab's split: `drawn` rows at random, floor(75 %) of them trained on above split_above
+  const auto draw_split = [&] {
+    std::vector<Eigen::Index> order = all;
+    shuffle(order, rng);
+    order.resize(drawn);
+    if (static_cast<int>(drawn) > config_.split_above) {
+      const auto n_train = static_cast<std::size_t>(
+          std::floor(static_cast<double>(drawn) * (1 - config_.validation_share)));
+      train_rows.assign(order.begin(), order.begin() + n_train);
+      validation_rows.assign(order.begin() + n_train, order.end());
+    } else {
+      train_rows = order;
+      validation_rows = std::move(order);
+    }
+  };
+  draw_split();
+  const double initial_train_error = validate(scaled, train_rows, profile).mean_row_norm;
+  const auto window = static_cast<std::size_t>(config_.window);
+  std::vector<double> recent(window, 0.0);  // the validation errors, a ring
+  for (int epoch = 0; epoch < config_.max_epochs; ++epoch) {
+    draw_split();
+    const double sse = train_epoch(scaled, train_rows, profile);
+    const Errors validation = validate(scaled, validation_rows, profile);
+    ++report.epochs;
+    report.train_loss = sse / (static_cast<double>(train_rows.size()) * input_dimension());
+    report.validation_loss = validation.mean_squared;
+    recent[static_cast<std::size_t>(epoch) % window] = validation.mean_row_norm;
+    // the training rows' error only when the window has risen: the only time it decides
+    if (validation_error_has_risen(recent, epoch) &&
+        validate(scaled, train_rows, profile).mean_row_norm < initial_train_error) {
+      break;
+    }
+  }
+}
+
+void ConvAutoEncoder::train_with_patience(const RowMatrix& scaled, Rng& rng,
+                                          nn::TrainingProfile* profile, TrainingReport& report) {
+  const auto n = static_cast<std::size_t>(scaled.rows());
+  const bool split = static_cast<int>(n) > config_.split_above;
   double best = std::numeric_limits<double>::infinity();
   Eigen::VectorXf best_params = params_;
   int stale = 0;
@@ -270,20 +372,9 @@ TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng,
       order.erase(order.begin(), order.begin() + n_val);
     }
     shuffle(order, rng);
-
-    double sse = 0;
-    for (std::size_t b = 0; b < order.size(); b += config_.batch_size) {
-      sse += step(scaled, order, b, std::min(order.size(), b + config_.batch_size), profile);
-      if (profile) ++profile->steps;
-    }
-    if (profile) {
-      profile->training_flop += net_.training_flops() * static_cast<double>(order.size());
-      profile->validation_flop += net_.inference_flops() * static_cast<double>(validation.size());
-    }
+    const double sse = train_epoch(scaled, order, profile);
     const double train_loss = sse / (static_cast<double>(order.size()) * input_dimension());
-    Clock validation_clock(profile != nullptr);
-    const double val_loss = loss(scaled, validation, pass_workspaces_);
-    if (profile) profile->validation_s += validation_clock.lap();
+    const double val_loss = validate(scaled, validation, profile).mean_squared;
     ++report.epochs;
     if (val_loss < best) {
       best = val_loss;
@@ -296,9 +387,6 @@ TrainingReport ConvAutoEncoder::train(const RowMatrix& observations, Rng& rng,
     }
   }
   params_ = best_params;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (profile) finish_profile(report, *profile);
-  return report;
 }
 
 void ConvAutoEncoder::start_profile(nn::TrainingProfile& profile) {
@@ -361,7 +449,7 @@ double ConvAutoEncoder::reconstruction_loss(const RowMatrix& observations) const
   std::vector<Eigen::Index> rows(static_cast<std::size_t>(observations.rows()));
   std::iota(rows.begin(), rows.end(), 0);
   Workspaces workspaces;
-  return loss(scaling_.apply(observations), rows, workspaces);
+  return errors(scaling_.apply(observations), rows, workspaces).mean_squared;
 }
 
 }  // namespace ruda

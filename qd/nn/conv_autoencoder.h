@@ -1,11 +1,22 @@
 // The paper's auto-encoder as an encoder: training with Adam and early stopping.
 //
-// Training (the lab's AURORA settings): features z-scored (std + 1e-3) anew at each training;
-// with more than 500 rows, a 75/25 train/validation split drawn anew every epoch, otherwise
-// training and validation on all rows; mini-batches of batch_size in a fresh random order every
-// epoch; MSE loss; Adam; stop when the validation loss has not improved for `patience` epochs
-// (or after max_epochs) and keep the best weights. Weights and Adam's state carry over between
-// trainings.
+// Training, by default as the lab's AURORA code does it (cpp/modifier/network_loader_pytorch.hpp,
+// `training`, with cpp/environments/hexapod/params_hexapod.hpp's batch_size 20000 and
+// nb_epochs 10000): features z-scored (std + 1e-3) anew at each training; Adam created anew at
+// each training (reset_optimiser); every epoch, at most max_rows rows drawn at random and, above
+// split_above rows, floor(75 %) of them trained on and the rest validated on (otherwise both on
+// all of them); the training rows in one batch (batch_size 20000: one Adam step an epoch) on the
+// MSE loss; after the epoch, the validation error (the mean over rows of each row's error's
+// Euclidean norm, as the lab's eval) enters a window of `window` epochs, and training stops when
+// the window is full, the window's mean is above its oldest entry (the error has risen) and the
+// training rows' error is below the one the training started from; the last weights are kept.
+// The lab checks after every batch; ruda after every epoch, the same when an epoch is one batch.
+//
+// EarlyStopping::kPatience is ruda's earlier rule (before 2026-12-17): mini-batches of
+// batch_size in a fresh random order every epoch, the split's validation share rounded, stop when
+// the validation MSE has not improved for `patience` epochs (or after max_epochs) and keep the
+// best weights; with batch_size 128, max_epochs 50 and reset_optimiser false it computes what
+// ruda computed then, bit for bit. Weights carry over between trainings in both.
 //
 // Determinism: a mini-batch is cut into `lanes` fixed slices whose forward and backward passes
 // run in parallel, the convolutions' gradients summed over the slices in slice order; the Linear
@@ -17,8 +28,8 @@
 // packed once a step for all the lanes' products (nn/packed_product.h), and the gradient sum and
 // Adam run over blocks of parameters in parallel; none of it changes a bit of the results (the
 // tests in tests/qd/nn compare them). The Linear layers' gradients over the whole mini-batch
-// (their product's depth the 128 samples, not a lane's 16, and no sum over the lanes of their
-// 1.6 million weights) add the samples' terms in another order than the lanes did, and the
+// (their product's depth the mini-batch's samples, not a lane's, and no sum over the lanes of
+// their 1.6 million weights) add the samples' terms in another order than the lanes did, and the
 // 128 -> 128 convolutions compute with Winograd's F(4, 3) (nn/winograd.h), which rounds
 // differently from their direct products: README "Speed" measures what each changed.
 // train(observations, rng, &profile) says where the time goes.
@@ -34,20 +45,35 @@
 
 namespace ruda {
 
+// when training stops (see above)
+enum class EarlyStopping {
+  kRisingWindow,  // the lab's: the validation error's window has risen
+  kPatience,      // ruda's earlier rule: `patience` epochs without a better validation MSE
+};
+
 struct AutoEncoderConfig {
   nn::AutoEncoderShape shape;
   double learning_rate = 1e-3;
   double beta1 = 0.9;
   double beta2 = 0.999;
   double adam_epsilon = 1e-8;
-  int batch_size = 128;
-  int max_epochs = 50;
-  int patience = 3;
+  int batch_size = 20000;  // the lab's: the training rows in one batch
+  int max_epochs = 10000;  // the lab's nb_epochs
+  EarlyStopping stopping = EarlyStopping::kRisingWindow;
+  int window = 5;               // kRisingWindow: epochs in the window (the lab's size_previous_avg)
+  int patience = 3;             // kPatience: epochs without improvement
+  bool reset_optimiser = true;  // Adam's moments and step zeroed at each training (the lab)
+  int max_rows = 10000;         // rows drawn each epoch at most (the lab's 10000)
   double validation_share = 0.25;
   int split_above = 500;  // rows needed before a validation split is drawn
   int lanes = 8;          // fixed parallel slices of a mini-batch
   int threads = 0;        // 0: OpenMP's default
 };
+
+// kRisingWindow's test after epoch `epoch` (0-based), `ring` holding the last ring.size()
+// validation errors, epoch e's at e % ring.size(): the ring is full and its mean is above its
+// oldest entry, the one at (epoch + 1) % ring.size()
+bool validation_error_has_risen(const std::vector<double>& ring, int epoch);
 
 class ConvAutoEncoder : public Encoder {
  public:
@@ -101,9 +127,24 @@ class ConvAutoEncoder : public Encoder {
   // empties the profile and the lanes' timers; adds the lanes' timers and the totals to it
   void start_profile(nn::TrainingProfile& profile);
   void finish_profile(const TrainingReport& report, nn::TrainingProfile& profile) const;
-  // mean squared error over the given rows, in parallel chunks, with one workspace per thread
-  double loss(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
-              Workspaces& workspaces) const;
+  // the reconstruction's errors over the given rows, in parallel chunks, one workspace a thread
+  struct Errors {
+    double mean_squared = 0;   // over rows and features: the loss trained on
+    double mean_row_norm = 0;  // over rows, each row's error's Euclidean norm: the lab's eval
+  };
+  Errors errors(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
+                Workspaces& workspaces) const;
+  // one epoch's Adam steps over `order` in batches of batch_size; returns the summed squared error
+  double train_epoch(const RowMatrix& scaled, const std::vector<Eigen::Index>& order,
+                     nn::TrainingProfile* profile);
+  // the validation errors, timed and counted in the profile
+  Errors validate(const RowMatrix& scaled, const std::vector<Eigen::Index>& rows,
+                  nn::TrainingProfile* profile);
+  // the two stopping rules' epochs (see the top of this file), filling the report
+  void train_until_error_rises(const RowMatrix& scaled, Rng& rng, nn::TrainingProfile* profile,
+                               TrainingReport& report);
+  void train_with_patience(const RowMatrix& scaled, Rng& rng, nn::TrainingProfile* profile,
+                           TrainingReport& report);
 
   AutoEncoderConfig config_;
   std::size_t encoder_layers_;  // set by make_autoencoder: declared before net_, initialised first

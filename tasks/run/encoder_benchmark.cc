@@ -11,10 +11,12 @@
 
 namespace ruda {
 
-EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int threads,
+EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int batch, int threads,
                                              std::uint64_t seed) {
   AutoEncoderConfig config;
+  config.batch_size = batch;
   config.max_epochs = epochs;
+  config.stopping = EarlyStopping::kPatience;
   config.patience = epochs + 1;  // every epoch runs
   config.threads = threads;
   Rng rng(seed);
@@ -25,6 +27,7 @@ EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int threads,
   const TrainingReport r = encoder.train(x, rng, &report.profile);
   report.rows = rows;
   report.epochs = r.epochs;
+  report.batch = batch;
   report.threads = report.profile.threads;
   report.epoch_s = r.seconds / r.epochs;
   report.gemm_flops_per_s = measure_gemm_rate(report.threads);

@@ -1,7 +1,8 @@
 // The auto-encoder's training alone, profiled: the paper's network on random rows (uniform in
-// [-1, 1), as tools/torch_autoencoder_epoch.py gives PyTorch), a fixed number of epochs
-// (patience above them), so that epoch times compare with PyTorch's on the same machine, and
-// its products' rate with what this machine's cores multiply at best.
+// [-1, 1), as tools/torch_autoencoder_epoch.py gives PyTorch), a fixed number of epochs in
+// batches of `batch` rows (the run's default 20000: an epoch one step over the training split;
+// patience above the epochs, so every epoch runs), so that epoch times compare with PyTorch's
+// on the same machine, and its products' rate with what this machine's cores multiply at best.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,7 @@
 namespace ruda {
 
 struct EncoderBenchmarkReport {
-  int rows = 0, epochs = 0, threads = 0;
+  int rows = 0, epochs = 0, batch = 0, threads = 0;
   double epoch_s = 0;  // the training's wall time over its epochs
   nn::TrainingProfile profile;
   // what this machine's cores multiply at best: measure_gemm_rate on the same threads; the
@@ -19,7 +20,8 @@ struct EncoderBenchmarkReport {
   double gemm_flops_per_s = 0, gemm_share = 0;
 };
 
-EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int threads, std::uint64_t seed);
+EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int batch, int threads,
+                                             std::uint64_t seed);
 
 // floating-point operations a second of one large float product (Eigen's, 768 x 768 by
 // 768 x 768) on each of `threads` threads at once, the median of 5 rounds: the rate the

@@ -127,7 +127,11 @@ Experiment::Experiment(RunConfig config, std::string dir)
     ae.learning_rate = config_.learning_rate;
     ae.batch_size = config_.encoder_batch_size;
     ae.max_epochs = config_.encoder_max_epochs;
+    ae.stopping = parse_early_stopping(config_.encoder_stopping);
+    ae.window = config_.encoder_window;
     ae.patience = config_.encoder_patience;
+    ae.reset_optimiser = config_.encoder_reset_adam;
+    ae.max_rows = config_.encoder_max_rows;
     ae.threads = config_.threads;
     Rng init(mix_seed(config_.seed ^ 0xae));  // the encoder's own initialisation stream
     auto encoder = std::make_unique<ConvAutoEncoder>(ae, init);

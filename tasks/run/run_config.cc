@@ -134,8 +134,13 @@ const std::vector<Field>& fields() {
       integer("latent_dimension", &RunConfig::latent_dimension, 1, 540),
       real("learning_rate", &RunConfig::learning_rate, 0, 1, true),
       integer("encoder_batch_size", &RunConfig::encoder_batch_size, 1, 1'000'000),
-      integer("encoder_max_epochs", &RunConfig::encoder_max_epochs, 1, 100000),
+      integer("encoder_max_epochs", &RunConfig::encoder_max_epochs, 1, 1'000'000),
+      text("encoder_stopping", &RunConfig::encoder_stopping,
+           [](const std::string& s) { parse_early_stopping(s); }),
+      integer("encoder_window", &RunConfig::encoder_window, 1, 100000),
       integer("encoder_patience", &RunConfig::encoder_patience, 1, 100000),
+      boolean("encoder_reset_adam", &RunConfig::encoder_reset_adam),
+      integer("encoder_max_rows", &RunConfig::encoder_max_rows, 2, 10'000'000),
       integer("encoder_first_gap", &RunConfig::encoder_first_gap, 1, kBig),
       boolean("navigation_resimulate", &RunConfig::navigation_resimulate),
       integer("checkpoint_iterations", &RunConfig::checkpoint_iterations, 1, kBig),
@@ -145,6 +150,12 @@ const std::vector<Field>& fields() {
 }
 
 }  // namespace
+
+EarlyStopping parse_early_stopping(const std::string& name) {
+  if (name == "window") return EarlyStopping::kRisingWindow;
+  if (name == "patience") return EarlyStopping::kPatience;
+  throw std::invalid_argument("unknown early stopping '" + name + "' (window or patience)");
+}
 
 Variant parse_variant(const std::string& name) {
   if (name == "ruda") return Variant::kRuda;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "qd/nn/conv_autoencoder.h"
 #include "qd/qd_loop.h"
 #include "tasks/hexapod/qd_tasks.h"
 
@@ -15,6 +16,8 @@ enum class Variant { kRuda, kAurora, kRmes, kMes, kHc };
 
 // "ruda", "aurora", "rmes", "mes" or "hc"; throws std::invalid_argument otherwise
 Variant parse_variant(const std::string& name);
+// "window" or "patience" (RunConfig::encoder_stopping); throws std::invalid_argument otherwise
+EarlyStopping parse_early_stopping(const std::string& name);
 const char* variant_name(Variant v);
 // "mujoco" or "dart"; throws std::invalid_argument naming the choices otherwise
 void check_engine_name(const std::string& name);
@@ -56,9 +59,17 @@ struct RunConfig {
 
   int latent_dimension = 10;
   double learning_rate = 1e-3;
-  int encoder_batch_size = 128;
-  int encoder_max_epochs = 50;
+  // the auto-encoder's training, by default the lab's (qd/nn/conv_autoencoder.h): the training
+  // rows in one batch, up to 10000 epochs, stopped when the validation error's window of 5 has
+  // risen, Adam anew at each training, at most 10000 rows an epoch. "patience" with batch 128,
+  // 50 epochs and no reset is ruda's earlier training (README "The QD core")
+  int encoder_batch_size = 20000;
+  int encoder_max_epochs = 10000;
+  std::string encoder_stopping = "window";  // "window" (the lab's) or "patience"
+  int encoder_window = 5;
   int encoder_patience = 3;
+  bool encoder_reset_adam = true;
+  int encoder_max_rows = 10000;
   int encoder_first_gap = 10;
 
   // navigation: at the end, also score by re-simulating every action from the robot's real

@@ -24,12 +24,23 @@ RowMatrix structured_rows(int n, Rng& rng) {
   return x;
 }
 
+// mini-batches of 32 with a patience above the epochs: every epoch runs, several steps each
 AutoEncoderConfig small_config(int threads) {
   AutoEncoderConfig c;
   c.shape = {4, 12, 8, 3, 16, 2};
+  c.stopping = EarlyStopping::kPatience;
   c.batch_size = 32;
   c.max_epochs = 60;
   c.patience = 60;
+  c.learning_rate = 3e-3;
+  c.threads = threads;
+  return c;
+}
+
+// the lab's training: full batches, the rising window, Adam anew, the last weights
+AutoEncoderConfig lab_config(int threads) {
+  AutoEncoderConfig c;
+  c.shape = {4, 12, 8, 3, 16, 2};
   c.learning_rate = 3e-3;
   c.threads = threads;
   return c;
@@ -54,23 +65,25 @@ TEST(ConvAutoEncoderTest, ReconstructionLossFallsOnStructuredData) {
 
 TEST(ConvAutoEncoderTest, TrainingIsIdenticalWhateverTheThreadCount) {
   // hidden 300: the Linear layers' batch gradients in two parts each, run by either thread
-  for (int hidden : {16, 300}) {
-    RowMatrix encoded[2];
-    for (int threads : {1, 2}) {
-      Rng data_rng(3), rng(4);
-      RowMatrix x = structured_rows(600, data_rng);  // > 500 rows: with validation splits
-      AutoEncoderConfig c = small_config(threads);
-      c.shape.hidden = hidden;
-      c.max_epochs = 5;
-      ConvAutoEncoder ae(c, rng);
-      ae.train(x, rng);
-      encoded[threads - 1] = ae.encode(x);
+  for (int hidden : {16, 300})
+    for (bool lab : {false, true}) {
+      RowMatrix encoded[2];
+      for (int threads : {1, 2}) {
+        Rng data_rng(3), rng(4);
+        RowMatrix x = structured_rows(600, data_rng);  // > 500 rows: with validation splits
+        // mini-batches of 32, then the lab's one batch of 450 rows an epoch
+        AutoEncoderConfig c = lab ? lab_config(threads) : small_config(threads);
+        c.shape.hidden = hidden;
+        c.max_epochs = 5;
+        ConvAutoEncoder ae(c, rng);
+        ae.train(x, rng);
+        encoded[threads - 1] = ae.encode(x);
+      }
+      ASSERT_EQ(encoded[0].size(), encoded[1].size());
+      EXPECT_EQ(
+          std::memcmp(encoded[0].data(), encoded[1].data(), encoded[0].size() * sizeof(double)), 0)
+          << "hidden " << hidden << (lab ? ", the lab's training" : ", mini-batches");
     }
-    ASSERT_EQ(encoded[0].size(), encoded[1].size());
-    EXPECT_EQ(std::memcmp(encoded[0].data(), encoded[1].data(), encoded[0].size() * sizeof(double)),
-              0)
-        << "hidden " << hidden;
-  }
 }
 
 TEST(ConvAutoEncoderTest, WeightsCarryOverBetweenTrainings) {
@@ -82,6 +95,81 @@ TEST(ConvAutoEncoderTest, WeightsCarryOverBetweenTrainings) {
   const double first = ae.train(x, rng).validation_loss;
   const double second = ae.train(x, rng).validation_loss;
   EXPECT_LT(second, first);
+}
+
+TEST(ConvAutoEncoderTest, TheWindowHasRisenWhenItsMeanIsAboveItsOldestError) {
+  // the lab's test on a ring of 5: epoch e's error at e % 5, the oldest at (e + 1) % 5
+  EXPECT_FALSE(validation_error_has_risen({5, 4, 3, 2, 1}, 4));  // falling
+  EXPECT_TRUE(validation_error_has_risen({1, 2, 3, 4, 5}, 4));   // rising
+  EXPECT_FALSE(validation_error_has_risen({1, 2, 3, 4, 5}, 3));  // not full yet
+  // epoch 7 wrote index 2; the oldest is index 3 (epoch 3's 2.0), the mean 2.2
+  EXPECT_TRUE(validation_error_has_risen({2.5, 2.5, 2.0, 2.0, 2.0}, 7));
+  // the same errors with the oldest at 2.5 (epoch 5 wrote index 0, the oldest is index 1)
+  EXPECT_FALSE(validation_error_has_risen({2.5, 2.5, 2.0, 2.0, 2.0}, 5));
+  EXPECT_FALSE(validation_error_has_risen({3, 3, 3, 3, 3}, 9));  // flat: not risen
+  EXPECT_FALSE(validation_error_has_risen({1}, 0));              // a window of one never rises
+}
+
+TEST(ConvAutoEncoderTest, TheLabsTrainingTakesOneStepAnEpochAndStopsWhenTheErrorRises) {
+  Rng data_rng(20), rng(21);
+  const RowMatrix x = structured_rows(1000, data_rng);
+  AutoEncoderConfig c = lab_config(2);
+  c.max_rows = 600;  // 600 of the 1000 rows each epoch: floor(75 %) = 450 trained on
+  ConvAutoEncoder ae(c, rng);
+  nn::TrainingProfile profile;
+  const TrainingReport r = ae.train(x, rng, &profile);
+  EXPECT_GE(r.epochs, 5);  // not before the window is full
+  EXPECT_LT(r.epochs, c.max_epochs);
+  EXPECT_EQ(profile.steps, r.epochs);  // the training rows in one batch
+  const AutoEncoderConfig defaults;
+  EXPECT_EQ(defaults.batch_size, 20000);
+  EXPECT_EQ(defaults.max_epochs, 10000);
+  EXPECT_EQ(defaults.window, 5);
+  EXPECT_EQ(defaults.max_rows, 10000);
+  EXPECT_TRUE(defaults.reset_optimiser);
+  EXPECT_EQ(defaults.stopping, EarlyStopping::kRisingWindow);
+
+  // three epochs on 600 of the rows against three on all 1000: 450 rows a step against 750
+  double flop[2];
+  for (int all : {0, 1}) {
+    Rng rng2(21);
+    c.max_epochs = 3;
+    c.max_rows = all ? 10000 : 600;
+    ConvAutoEncoder capped(c, rng2);
+    EXPECT_EQ(capped.train(x, rng2, &profile).epochs, 3);
+    EXPECT_EQ(profile.steps, 3);
+    flop[all] = profile.training_flop;
+  }
+  EXPECT_DOUBLE_EQ(flop[0] / flop[1], 450.0 / 750.0);
+}
+
+TEST(ConvAutoEncoderTest, TheLabsTrainingStartsAdamAnewAndKeepsTheWeights) {
+  // two trainings with Adam reset equal one training from the first one's weights with a new
+  // Adam, bit for bit; without the reset the second training starts from Adam's moments
+  Rng data_rng(22);
+  const RowMatrix a = structured_rows(300, data_rng), b = structured_rows(300, data_rng);
+  for (bool reset : {true, false}) {
+    AutoEncoderConfig c = lab_config(2);
+    c.max_epochs = 4;
+    c.reset_optimiser = reset;
+    Rng rng(23);
+    ConvAutoEncoder twice(c, rng);
+    twice.train(a, rng);
+    ConvAutoEncoder::State after_first = twice.state();
+    Rng from_here = rng;
+    twice.train(b, rng);
+
+    Rng init(99);  // its own weights, replaced by the first training's
+    ConvAutoEncoder fresh(c, init);
+    after_first.adam_m.setZero();
+    after_first.adam_v.setZero();
+    after_first.adam_t = 0;
+    fresh.set_state(after_first);
+    fresh.train(b, from_here);
+    const bool same = std::memcmp(twice.state().params.data(), fresh.state().params.data(),
+                                  sizeof(float) * fresh.state().params.size()) == 0;
+    EXPECT_EQ(same, reset) << "reset " << reset;
+  }
 }
 
 TEST(ConvAutoEncoderTest, EncodingBeforeTrainingIsAnError) {

@@ -36,6 +36,27 @@ TEST(RunConfigTest, DefaultsAreThePapers) {
   EXPECT_TRUE(c.loop_config().rescale_threshold_at_encoder_update);
 }
 
+TEST(RunConfigTest, EncoderTrainingDefaultsToTheLabs) {
+  // AURORA's params_hexapod.hpp and network_loader_pytorch.hpp (qd/nn/conv_autoencoder.h)
+  const RunConfig c;
+  EXPECT_EQ(c.encoder_batch_size, 20000);
+  EXPECT_EQ(c.encoder_max_epochs, 10000);
+  EXPECT_EQ(parse_early_stopping(c.encoder_stopping), EarlyStopping::kRisingWindow);
+  EXPECT_EQ(c.encoder_window, 5);
+  EXPECT_TRUE(c.encoder_reset_adam);
+  EXPECT_EQ(c.encoder_max_rows, 10000);
+  EXPECT_EQ(parse_early_stopping("patience"), EarlyStopping::kPatience);
+  EXPECT_NE(error_of(R"({"encoder_stopping": "loss"})")
+                .find("'encoder_stopping': unknown early stopping 'loss' (window or patience)"),
+            std::string::npos);
+  EXPECT_EQ(error_of(R"({"encoder_window": 0})"),
+            "c.json: 'encoder_window' must be in [1, 100000], got 0");
+  EXPECT_EQ(error_of(R"({"encoder_max_rows": 1})"),
+            "c.json: 'encoder_max_rows' must be in [2, 10000000], got 1");
+  EXPECT_EQ(error_of(R"({"encoder_reset_adam": "yes"})"),
+            "c.json: 'encoder_reset_adam' must be true or false");
+}
+
 TEST(RunConfigTest, ErrorsNameTheKey) {
   EXPECT_EQ(error_of(R"({"iteration": 5})"), "c.json: unknown key 'iteration'");
   EXPECT_EQ(error_of(R"({"iterations": "5"})"), "c.json: 'iterations' must be an integer");
