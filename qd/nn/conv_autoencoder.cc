@@ -57,9 +57,9 @@ ConvAutoEncoder::ConvAutoEncoder(AutoEncoderConfig config, Rng& rng)
       net_(nn::make_autoencoder<float>(config.shape, &encoder_layers_)),
       threads_(config.threads > 0 ? config.threads : omp_get_max_threads()) {
   if (config.batch_size < 1 || config.lanes < 1 || config.max_epochs < 1 || config.patience < 1 ||
-      config.window < 1) {
+      config.window < 1 || config.chunk_rows < 1) {
     throw std::invalid_argument(
-        "auto-encoder batch size, lanes, epochs, patience and window must be >= 1");
+        "auto-encoder batch size, lanes, chunk rows, epochs, patience and window must be >= 1");
   }
   if (config.max_rows < 2) throw std::invalid_argument("auto-encoder max_rows must be >= 2");
   // Eigen's own threads would make the summation order depend on the thread count
@@ -125,10 +125,16 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
   const float grad_scale = 2.0f / static_cast<float>(n * input_dimension());
   std::vector<double> lane_sse(lanes, 0.0);
   const std::size_t layers = net_.size();
+  // a batch of more than chunk_rows rows goes through the lanes chunk after chunk, each lane
+  // adding its slice of every chunk to its gradient: the lanes' buffers stay the size of a
+  // chunk's slice (a whole batch's slices of thousands of samples spill out of the caches)
+  const auto chunk = static_cast<std::size_t>(config_.chunk_rows);
+  const std::size_t chunks = (n + chunk - 1) / chunk;
 
-  // the weights packed once for the lanes' products (as wide as the first lane), then the
-  // gradients of fixed slices, in parallel
-  const auto width = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(n / lanes));
+  // the weights packed once for the lanes' products (as wide as the first chunk's first lane),
+  // then the gradients of fixed slices, in parallel
+  const auto width =
+      std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::min(n, chunk) / lanes));
   for (std::size_t i : batch_gradient_layers_) {
     batch_x_[i].resize(net_.layer(i).input_size(), static_cast<Eigen::Index>(n));
     batch_dy_[i].resize(net_.layer(i).output_size(), static_cast<Eigen::Index>(n));
@@ -140,7 +146,6 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
     for (std::size_t i : batch_gradient_layers_) {
       ws.scratch[i].batch_x = &batch_x_[i];
       ws.scratch[i].batch_dy = &batch_dy_[i];
-      ws.scratch[i].batch_column = static_cast<Eigen::Index>(n * lane / lanes);
     }
   }
   Clock clock(profile != nullptr);
@@ -153,25 +158,33 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
     }
 #pragma omp master
     if (profile) profile->packing_s += clock.lap();
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t from = c * chunk, m = std::min(n, from + chunk) - from;
 #pragma omp for schedule(static)
-    for (int lane = 0; lane < lanes; ++lane) {
-      const std::size_t lo = begin + n * lane / lanes, hi = begin + n * (lane + 1) / lanes;
-      if (lo == hi) {
-        lane_grads_[lane].setZero();
-        continue;
+      for (int lane = 0; lane < lanes; ++lane) {
+        const std::size_t lo = from + m * lane / lanes, hi = from + m * (lane + 1) / lanes;
+        if (lo == hi) {
+          if (c == 0) lane_grads_[lane].setZero();
+          continue;
+        }
+        nn::Workspace<float>& ws = lane_workspaces_[lane];
+        for (std::size_t i : batch_gradient_layers_) {
+          ws.scratch[i].batch_column = static_cast<Eigen::Index>(lo);
+        }
+        nn::LayerTimes* times = profile ? &lane_times_[lane] : nullptr;
+        Clock own(times != nullptr);
+        columns(scaled, order, begin + lo, begin + hi, 0, ws.acts[0]);
+        if (times) times->other_s += own.lap();
+        net_.run_forward(params_.data(), ws, 0, layers, times);
+        if (times) own.lap();
+        ws.grad = ws.acts[layers] - ws.acts[0];
+        const double sse = ws.grad.cast<double>().squaredNorm();
+        lane_sse[lane] = c == 0 ? sse : lane_sse[lane] + sse;
+        ws.grad *= grad_scale;
+        if (times) times->other_s += own.lap();
+        // the first chunk sets the lane's gradient, the others add to it
+        net_.run_backward(params_.data(), ws, lane_grads_[lane].data(), c == 0, times);
       }
-      nn::Workspace<float>& ws = lane_workspaces_[lane];
-      nn::LayerTimes* times = profile ? &lane_times_[lane] : nullptr;
-      Clock own(times != nullptr);
-      columns(scaled, order, lo, hi, 0, ws.acts[0]);
-      if (times) times->other_s += own.lap();
-      net_.run_forward(params_.data(), ws, 0, layers, times);
-      if (times) own.lap();
-      ws.grad = ws.acts[layers] - ws.acts[0];
-      lane_sse[lane] = ws.grad.cast<double>().squaredNorm();
-      ws.grad *= grad_scale;
-      if (times) times->other_s += own.lap();
-      net_.run_backward(params_.data(), ws, lane_grads_[lane].data(), true, times);
     }
   }
   if (profile) profile->lanes_s += clock.lap();

@@ -19,7 +19,10 @@
 // ruda computed then, bit for bit. Weights carry over between trainings in both.
 //
 // Determinism: a mini-batch is cut into `lanes` fixed slices whose forward and backward passes
-// run in parallel, the convolutions' gradients summed over the slices in slice order; the Linear
+// run in parallel, the convolutions' gradients summed over the slices in slice order (a batch of
+// more than chunk_rows rows: into chunks of chunk_rows first, each cut into `lanes` slices, each
+// lane adding its slices' gradients in chunk order, so that its buffers stay a few samples wide
+// instead of a whole batch's thousands, which ran an epoch at half the speed); the Linear
 // layers' weight gradients are products over the whole mini-batch, cut into fixed parts
 // (Layer::batch_gradient) run in parallel. Eigen runs single-threaded inside each, so the result
 // does not depend on the number of threads.
@@ -67,6 +70,7 @@ struct AutoEncoderConfig {
   double validation_share = 0.25;
   int split_above = 500;  // rows needed before a validation split is drawn
   int lanes = 8;          // fixed parallel slices of a mini-batch
+  int chunk_rows = 256;   // a larger batch runs through the lanes in chunks of this many rows
   int threads = 0;        // 0: OpenMP's default
 };
 

@@ -172,6 +172,28 @@ TEST(ConvAutoEncoderTest, TheLabsTrainingStartsAdamAnewAndKeepsTheWeights) {
   }
 }
 
+TEST(ConvAutoEncoderTest, ChunksOfABatchGiveTheWholeBatchsStep) {
+  // one Adam step on 450 rows in one chunk or in chunks of 64 (the lanes adding their slices'
+  // gradients chunk after chunk): the same step up to rounding. Adam's epsilon at 1 makes the
+  // step about lr times the gradient, so that the comparison sees the gradient itself
+  Rng data_rng(24);
+  const RowMatrix x = structured_rows(450, data_rng);  // <= 500: all rows trained on
+  Eigen::VectorXf step[2];
+  for (int chunked : {0, 1}) {
+    AutoEncoderConfig c = lab_config(2);
+    c.max_epochs = 1;
+    c.adam_epsilon = 1;
+    c.chunk_rows = chunked ? 64 : 10000;
+    Rng rng(25);
+    ConvAutoEncoder ae(c, rng);
+    const Eigen::VectorXf before = ae.state().params;
+    ae.train(x, rng);
+    step[chunked] = ae.state().params - before;
+  }
+  ASSERT_GT(step[0].norm(), 0);
+  EXPECT_LT((step[1] - step[0]).norm(), 1e-4 * step[0].norm());
+}
+
 TEST(ConvAutoEncoderTest, EncodingBeforeTrainingIsAnError) {
   Rng rng(7);
   ConvAutoEncoder ae(small_config(1), rng);
