@@ -24,11 +24,13 @@ RowMatrix structured_rows(int n, Rng& rng) {
   return x;
 }
 
-// mini-batches of 32 with a patience above the epochs: every epoch runs, several steps each
+// ruda's earlier training: mini-batches (of 32) with a patience above the epochs, so every
+// epoch runs, several steps each, and Adam's state carried from one training to the next
 AutoEncoderConfig small_config(int threads) {
   AutoEncoderConfig c;
   c.shape = {4, 12, 8, 3, 16, 2};
   c.stopping = EarlyStopping::kPatience;
+  c.reset_optimiser = false;
   c.batch_size = 32;
   c.max_epochs = 60;
   c.patience = 60;
