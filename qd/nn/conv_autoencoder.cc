@@ -128,19 +128,25 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
   const float grad_scale = 2.0f / static_cast<float>(n * input_dimension());
   std::vector<double> lane_sse(lanes, 0.0);
   const std::size_t layers = net_.size();
-  // a batch of more than chunk_rows rows goes through the lanes chunk after chunk, each lane
-  // adding its slice of every chunk to its gradient: the lanes' buffers stay the size of a
-  // chunk's slice (a whole batch's slices of thousands of samples spill out of the caches)
+  // a batch of more than chunk_rows rows goes through the lanes in chunks of as equal sizes as
+  // may be, each lane adding its slice of every chunk to its gradient, and the Linear layers
+  // adding the chunk's terms of theirs: the lanes' buffers stay the size of a chunk's slice,
+  // and the Linear layers' inputs and dL/dy the size of a chunk (a whole batch's slices of
+  // thousands of samples spill out of the caches; its Linear inputs, hundreds of MB, out of
+  // every cache)
   const auto chunk = static_cast<std::size_t>(config_.chunk_rows);
   const std::size_t chunks = (n + chunk - 1) / chunk;
+  const std::size_t widest = (n + chunks - 1) / chunks;
 
-  // the weights packed once for the lanes' products (as wide as the first chunk's first lane),
-  // then the gradients of fixed slices, in parallel
-  const auto width =
-      std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::min(n, chunk) / lanes));
+  // the weights packed once for the lanes' products (as wide as the narrowest lane), then the
+  // gradients of fixed slices, in parallel
+  const auto width = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(n / chunks / lanes));
   for (std::size_t i : batch_gradient_layers_) {
-    batch_x_[i].resize(net_.layer(i).input_size(), static_cast<Eigen::Index>(n));
-    batch_dy_[i].resize(net_.layer(i).output_size(), static_cast<Eigen::Index>(n));
+    const auto cols = static_cast<Eigen::Index>(widest);
+    if (batch_x_[i].cols() != cols) {
+      batch_x_[i].resize(net_.layer(i).input_size(), cols);
+      batch_dy_[i].resize(net_.layer(i).output_size(), cols);
+    }
   }
   for (int lane = 0; lane < lanes; ++lane) {
     nn::Workspace<float>& ws = lane_workspaces_[lane];
@@ -151,6 +157,7 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
       ws.scratch[i].batch_dy = &batch_dy_[i];
     }
   }
+  const auto parts = static_cast<std::ptrdiff_t>(batch_gradient_parts_.size());
   Clock clock(profile != nullptr);
 #pragma omp parallel num_threads(threads_)
   {
@@ -162,7 +169,7 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
 #pragma omp master
     if (profile) profile->packing_s += clock.lap();
     for (std::size_t c = 0; c < chunks; ++c) {
-      const std::size_t from = c * chunk, m = std::min(n, from + chunk) - from;
+      const std::size_t from = n * c / chunks, m = n * (c + 1) / chunks - from;
 #pragma omp for schedule(static)
       for (int lane = 0; lane < lanes; ++lane) {
         const std::size_t lo = from + m * lane / lanes, hi = from + m * (lane + 1) / lanes;
@@ -172,7 +179,7 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
         }
         nn::Workspace<float>& ws = lane_workspaces_[lane];
         for (std::size_t i : batch_gradient_layers_) {
-          ws.scratch[i].batch_column = static_cast<Eigen::Index>(lo);
+          ws.scratch[i].batch_column = static_cast<Eigen::Index>(lo - from);
         }
         nn::LayerTimes* times = profile ? &lane_times_[lane] : nullptr;
         Clock own(times != nullptr);
@@ -188,12 +195,21 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
         // the first chunk sets the lane's gradient, the others add to it
         net_.run_backward(params_.data(), ws, lane_grads_[lane].data(), c == 0, times);
       }
+      // then the chunk's terms of the Linear layers' weight gradients, set by the first chunk
+#pragma omp master
+      if (profile) profile->lanes_s += clock.lap();
+#pragma omp for schedule(dynamic, 1)
+      for (std::ptrdiff_t k = 0; k < parts; ++k) {
+        const auto [i, part] = batch_gradient_parts_[static_cast<std::size_t>(k)];
+        net_.layer(i).batch_gradient(
+            batch_x_[i], batch_dy_[i], static_cast<Eigen::Index>(m), part,
+            lane_grads_[0].data() + net_.offset(i),
+            &thread_buffers_[static_cast<std::size_t>(omp_get_thread_num())], c > 0);
+      }
+#pragma omp master
+      if (profile) profile->batch_gradient_s += clock.lap();
     }
   }
-  if (profile) profile->lanes_s += clock.lap();
-
-  batch_gradients();
-  if (profile) profile->batch_gradient_s += clock.lap();
   sum_lane_gradients();
   if (profile) profile->gradient_sum_s += clock.lap();
   adam_update();
@@ -202,17 +218,6 @@ double ConvAutoEncoder::step(const RowMatrix& scaled, const std::vector<Eigen::I
   double sse = 0;
   for (double s : lane_sse) sse += s;
   return sse;
-}
-
-void ConvAutoEncoder::batch_gradients() {
-  const auto parts = static_cast<std::ptrdiff_t>(batch_gradient_parts_.size());
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
-  for (std::ptrdiff_t k = 0; k < parts; ++k) {
-    const auto [i, part] = batch_gradient_parts_[static_cast<std::size_t>(k)];
-    net_.layer(i).batch_gradient(batch_x_[i], batch_dy_[i], part,
-                                 lane_grads_[0].data() + net_.offset(i),
-                                 &thread_buffers_[static_cast<std::size_t>(omp_get_thread_num())]);
-  }
 }
 
 void ConvAutoEncoder::sum_lane_gradients() {

@@ -20,19 +20,20 @@
 //
 // Determinism: a mini-batch is cut into `lanes` fixed slices whose forward and backward passes
 // run in parallel, the convolutions' gradients summed over the slices in slice order (a batch of
-// more than chunk_rows rows: into chunks of chunk_rows first, each cut into `lanes` slices, each
-// lane adding its slices' gradients in chunk order, so that its buffers stay a few samples wide
-// instead of a whole batch's thousands, which ran an epoch at half the speed); the Linear
-// layers' weight gradients are products over the whole mini-batch, cut into fixed parts
-// (Layer::batch_gradient) run in parallel. Eigen runs single-threaded inside each, so the result
-// does not depend on the number of threads.
+// more than chunk_rows rows: first into ceil(rows / chunk_rows) chunks of equal sizes, give or
+// take a row, each cut into `lanes` slices, each lane adding its slices' gradients in chunk
+// order, so that its buffers stay a few samples wide instead of a whole batch's thousands, which
+// ran an epoch at half the speed); the Linear layers' weight gradients are products over each
+// chunk's samples, cut into fixed parts (Layer::batch_gradient) run in parallel, the chunks'
+// added in chunk order. Eigen runs single-threaded inside each, so the result does not depend
+// on the number of threads.
 //
 // Speed: the lanes keep their buffers from one step to the next, the Linear layers' weights are
 // packed once a step for all the lanes' products (nn/packed_product.h), and the gradient sum and
 // Adam run over blocks of parameters in parallel; none of it changes a bit of the results (the
-// tests in tests/qd/nn compare them). The Linear layers' gradients over the whole mini-batch
-// (their product's depth the mini-batch's samples, not a lane's, and no sum over the lanes of
-// their 1.6 million weights) add the samples' terms in another order than the lanes did, and the
+// tests in tests/qd/nn compare them). The Linear layers' gradients over a chunk (their
+// product's depth the chunk's samples, not a lane's, and no sum over the lanes of their 1.6
+// million weights) add the samples' terms in another order than the lanes did, and the
 // 128 -> 128 convolutions compute with Winograd's F(4, 3) (nn/winograd.h), which rounds
 // differently from their direct products: README "Speed" measures what each changed.
 // train(observations, rng, &profile) says where the time goes.
@@ -70,7 +71,7 @@ struct AutoEncoderConfig {
   double validation_share = 0.25;
   int split_above = 500;  // rows needed before a validation split is drawn
   int lanes = 8;          // fixed parallel slices of a mini-batch
-  int chunk_rows = 256;   // a larger batch runs through the lanes in chunks of this many rows
+  int chunk_rows = 256;   // a larger batch runs through the lanes in chunks of at most this many
   int threads = 0;        // 0: OpenMP's default
 };
 
@@ -124,8 +125,6 @@ class ConvAutoEncoder : public Encoder {
   // the lanes' gradients summed in lane order into lane 0's, element ranges in parallel (those
   // of the layers computing theirs over the batch left out)
   void sum_lane_gradients();
-  // the batch-gradient layers' parts, in parallel, into lane 0's gradient
-  void batch_gradients();
   // Adam on the summed gradient, element ranges in parallel
   void adam_update();
   // empties the profile and the lanes' timers; adds the lanes' timers and the totals to it

@@ -65,13 +65,15 @@ class Layer {
   virtual bool packs_weights() const { return false; }
   virtual void pack_weights(const S* /*params*/, Eigen::Index /*cols*/,
                             PackedWeights<S>& /*packed*/) const {}
-  // layers whose dL/dparams can be computed apart from the backward pass, over a whole
-  // mini-batch at once: the number of independent parts it is cut into (0: it cannot), and part
-  // `part` of dL/dparams, set (not added) from the mini-batch's inputs x and dL/dy. Each part is
-  // one product of the same shape whatever the number of threads running the parts
+  // layers whose dL/dparams can be computed apart from the backward pass, over many samples at
+  // once: the number of independent parts it is cut into (0: it cannot), and part `part` of
+  // dL/dparams from the first `cols` columns of the samples' inputs x and dL/dy, set, or added
+  // to grads when add. Each part is one product of the same shape whatever the number of
+  // threads running the parts
   virtual Eigen::Index batch_gradient_parts() const { return 0; }
-  virtual void batch_gradient(const Mat<S>& /*x*/, const Mat<S>& /*dy*/, Eigen::Index /*part*/,
-                              S* /*grads*/, GemmBuffers<S>* /*buffers*/) const {}
+  virtual void batch_gradient(const Mat<S>& /*x*/, const Mat<S>& /*dy*/, Eigen::Index /*cols*/,
+                              Eigen::Index /*part*/, S* /*grads*/, GemmBuffers<S>* /*buffers*/,
+                              bool /*add*/) const {}
 
   // y = f(x; params), keeping in scratch what the backward pass needs
   void forward(const S* params, const Mat<S>& x, Mat<S>& y, LayerScratch<S>& scratch) const {
@@ -126,21 +128,26 @@ class Linear : public Layer<S> {
   Eigen::Index batch_gradient_parts() const override {
     return (std::max(in_, out_) + kGradientPart - 1) / kGradientPart;
   }
-  void batch_gradient(const Mat<S>& x, const Mat<S>& dy, Eigen::Index part, S* g,
-                      GemmBuffers<S>* buffers) const override {
+  void batch_gradient(const Mat<S>& x_all, const Mat<S>& dy_all, Eigen::Index samples,
+                      Eigen::Index part, S* g, GemmBuffers<S>* buffers, bool add) const override {
+    const auto x = x_all.leftCols(samples);
+    const auto dy = dy_all.leftCols(samples);
     Eigen::Map<Mat<S>> gw(g, out_, in_);
     const Eigen::Index first = part * kGradientPart;
     if (in_ >= out_) {
       const Eigen::Index cols = std::min(kGradientPart, in_ - first);
-      product(buffers, dy, x.middleRows(first, cols).transpose(), gw.middleCols(first, cols),
-              false);
+      product(buffers, dy, x.middleRows(first, cols).transpose(), gw.middleCols(first, cols), add);
     } else {
       const Eigen::Index rows = std::min(kGradientPart, out_ - first);
-      product(buffers, dy.middleRows(first, rows), x.transpose(), gw.middleRows(first, rows),
-              false);
+      product(buffers, dy.middleRows(first, rows), x.transpose(), gw.middleRows(first, rows), add);
     }
     if (part == 0) {
-      Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>>(g + in_ * out_, out_) = dy.rowwise().sum();
+      Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>> gb(g + in_ * out_, out_);
+      if (add) {
+        gb += dy.rowwise().sum();
+      } else {
+        gb = dy.rowwise().sum();
+      }
     }
   }
 

@@ -324,7 +324,8 @@ TEST(NnLayersTest, ScratchBuffersAndPackedWeightsChangeNoBit) {
 
 // a Linear layer's backward pass with batch matrices copies its x and dL/dy into them at its
 // column and leaves dL/dparams to batch_gradient; the parts, in any order, are then the
-// gradient over the whole batch, each element set once
+// gradient over the whole batch, each element set once; and the batch's halves, the second
+// added to the first, the same up to rounding, the columns past a chunk's not read
 void check_batch_gradient(const Linear<double>& layer, Eigen::Index lanes, Rng& rng) {
   const Eigen::Index width = 8, n = lanes * width;
   const V p = random_matrix(static_cast<Eigen::Index>(layer.parameter_count()), 1, rng);
@@ -357,12 +358,29 @@ void check_batch_gradient(const Linear<double>& layer, Eigen::Index lanes, Rng& 
   V forward = V::Constant(p.size(), std::nan("")), backward = forward;
   GemmBuffers<double> buffers;
   for (Eigen::Index k = 0; k < parts; ++k) {
-    layer.batch_gradient(batch_x, batch_dy, k, forward.data(), &buffers);
-    layer.batch_gradient(batch_x, batch_dy, parts - 1 - k, backward.data(), nullptr);
+    layer.batch_gradient(batch_x, batch_dy, n, k, forward.data(), &buffers, false);
+    layer.batch_gradient(batch_x, batch_dy, n, parts - 1 - k, backward.data(), nullptr, false);
   }
   EXPECT_FALSE(forward.array().isNaN().any()) << layer.name();
   EXPECT_TRUE(same_bits(forward, backward)) << layer.name();
   EXPECT_TRUE(forward.isApprox(whole, 1e-13)) << layer.name();
+
+  const Eigen::Index half = n / 2;
+  M chunk_x = M::Constant(x.rows(), n, std::nan("")),
+    chunk_dy = M::Constant(dy.rows(), n, std::nan(""));
+  V chunked = V::Constant(p.size(), std::nan(""));
+  chunk_x.leftCols(half) = x.leftCols(half);
+  chunk_dy.leftCols(half) = dy.leftCols(half);
+  for (Eigen::Index k = 0; k < parts; ++k) {
+    layer.batch_gradient(chunk_x, chunk_dy, half, k, chunked.data(), &buffers, false);
+  }
+  chunk_x.leftCols(n - half) = x.rightCols(n - half);
+  chunk_dy.leftCols(n - half) = dy.rightCols(n - half);
+  for (Eigen::Index k = 0; k < parts; ++k) {
+    layer.batch_gradient(chunk_x, chunk_dy, n - half, k, chunked.data(), &buffers, true);
+  }
+  EXPECT_FALSE(chunked.array().isNaN().any()) << layer.name();
+  EXPECT_TRUE(chunked.isApprox(whole, 1e-13)) << layer.name();
 }
 
 // a convolution computed with Winograd's F(4, 3) is the direct one: output, dL/dx and dL/dparams
