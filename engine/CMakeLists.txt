@@ -6,6 +6,7 @@ add_subdirectory(util)
 add_library(ruda_engine STATIC
   batch_evaluator.cc
   controller.cc
+  contact_rule.cc
   episode.cc
   evaluation.cc
   genome_file.cc

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "engine/contact_rule.h"
 #include "engine/controller.h"
 #include "engine/float_mode.h"
 #include "engine/mujoco_model.h"
@@ -30,7 +31,8 @@ int steps_in(double period, double dt) {
 // maps a network output in (-1, 1) onto [lo, hi]
 double to_range(double y, double lo, double hi) { return lo + 0.5 * (y + 1.0) * (hi - lo); }
 
-// the network's joint targets at a control tick, in servo slot order (ankle = -knee)
+// the network's joint targets at a control tick, in servo slot order: the controller's angles
+// (alpha, beta, beta) times the joints' signs (hexapod.h)
 void update_targets(const EpisodePlan& plan, std::span<const double> genome,
                     const EpisodeSimulator& sim, std::array<double, kServos>& targets) {
   const HexapodLayout& h = plan.layout;
@@ -38,10 +40,11 @@ void update_targets(const EpisodePlan& plan, std::span<const double> genome,
   read_controller_inputs(plan, sim.qpos(), sim.qvel(), in.data());
   ControllerOutputs y = controller_forward(genome, in);
   for (int l = 0; l < kLegs; ++l) {
+    const double alpha = to_range(y[2 * l], h.hip_range_lo[l], h.hip_range_hi[l]);
     const double beta = to_range(y[2 * l + 1], h.knee_range_lo[l], h.knee_range_hi[l]);
-    targets[3 * l] = to_range(y[2 * l], h.hip_range_lo[l], h.hip_range_hi[l]);
-    targets[3 * l + 1] = beta;
-    targets[3 * l + 2] = -beta;
+    targets[3 * l] = h.joint_sign[0] * alpha;
+    targets[3 * l + 1] = h.joint_sign[1] * beta;
+    targets[3 * l + 2] = h.joint_sign[2] * beta;
   }
 }
 
@@ -59,10 +62,11 @@ Status warning_status(const mjData* d, std::string* reason) {
   return Status::kValid;
 }
 
+// the torso's position and the paper's angles (orientation.h)
 Pose torso_pose(const HexapodLayout& h, const double* qpos) {
   const double* q = qpos + h.root_qpos;
-  auto rpy = quat_to_roll_pitch_yaw(q + 3);
-  return {q[0], q[1], q[2], rpy[0], rpy[1], rpy[2]};
+  const TorsoAngles a = torso_angles(q + 3);
+  return {q[0], q[1], q[2], a.roll, a.pitch, a.yaw, a.up_z};
 }
 
 // MuJoCo seen as an episode simulator: d's own arrays, MuJoCo's contacts and warnings
@@ -80,17 +84,17 @@ class MujocoSimulator final : public EpisodeSimulator {
   const double* qvel() const override { return d_->qvel; }
   double* ctrl() override { return d_->ctrl; }
   double time() const override { return d_->time; }
+  // the tibias' geoms where the step solved its contacts (servo_step's mj_fwdPosition)
   int contacts(std::array<bool, kLegs>& touching) const override {
-    touching.fill(false);
-    for (int c = 0; c < d_->ncon; ++c) {
-      const mjContact& con = d_->contact[c];
-      int other = -1, leg = plan_.leg_of_geom[con.geom1];
-      if (leg >= 0) {
-        other = con.geom2;
-      } else if ((leg = plan_.leg_of_geom[con.geom2]) >= 0) {
-        other = con.geom1;
+    const HexapodLayout& h = plan_.layout;
+    const double floor_z = d_->geom_xpos[3 * h.floor_geom + 2];
+    for (int l = 0; l < kLegs; ++l) {
+      touching[l] = false;
+      for (int g : h.tibia_geoms[l]) {
+        touching[l] =
+            touching[l] || touches_floor(m_->geom_type[g], m_->geom_size + 3 * g,
+                                         d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, floor_z);
       }
-      if (leg >= 0 && other == plan_.layout.floor_geom) touching[leg] = true;
     }
     return d_->ncon;
   }
@@ -127,8 +131,6 @@ EpisodePlan make_episode_plan(const mjModel* m, double timestep) {
         "the servo step integrates as MuJoCo's Euler does (engine/servo_step.h): "
         "set <option integrator=\"Euler\">");
   }
-  plan.leg_of_geom.assign(m->ngeom, -1);
-  for (int l = 0; l < kLegs; ++l) plan.leg_of_geom[plan.layout.foot_geom[l]] = l;
   return plan;
 }
 
@@ -139,11 +141,14 @@ void read_controller_inputs(const EpisodePlan& plan, const double* qpos, const d
   for (int l = 0; l < kLegs; ++l) {
     double hip_half = 0.5 * (h.hip_range_hi[l] - h.hip_range_lo[l]);
     double knee_half = 0.5 * (h.knee_range_hi[l] - h.knee_range_lo[l]);
-    in[2 * l] = qpos[h.hip_qpos[l]] / hip_half;
-    in[2 * l + 1] = qpos[h.knee_qpos[l]] / knee_half;
+    // the controller's angles: the joints' positions times their signs
+    in[2 * l] = h.joint_sign[0] * qpos[h.hip_qpos[l]] / hip_half;
+    in[2 * l + 1] = h.joint_sign[1] * qpos[h.knee_qpos[l]] / knee_half;
     // velocities in units of the servo's upper velocity limit
-    in[12 + 2 * l] = std::clamp(qvel[h.hip_qvel[l]] / s.velocity_hi[3 * l], -1.0, 1.0);
-    in[12 + 2 * l + 1] = std::clamp(qvel[h.knee_qvel[l]] / s.velocity_hi[3 * l + 1], -1.0, 1.0);
+    in[12 + 2 * l] =
+        std::clamp(h.joint_sign[0] * qvel[h.hip_qvel[l]] / s.velocity_hi[3 * l], -1.0, 1.0);
+    in[12 + 2 * l + 1] =
+        std::clamp(h.joint_sign[1] * qvel[h.knee_qvel[l]] / s.velocity_hi[3 * l + 1], -1.0, 1.0);
   }
 }
 
@@ -167,6 +172,7 @@ struct StepTally {
   std::array<long, kLegs> foot_steps{};
   std::array<long, 6> orientation_steps{};  // roll, pitch, yaw above / below the threshold
   long contact_sum = 0;
+  long airborne_steps = 0;
 };
 
 // the servos' extremes so far
@@ -184,7 +190,12 @@ inline void tally_step(const EpisodeSimulator& sim, const double* root_quat,
                        const EpisodeStartState& start, StepTally& tally) {
   std::array<bool, kLegs> touching;
   tally.contact_sum += sim.contacts(touching);
-  for (int l = 0; l < kLegs; ++l) tally.foot_steps[l] += touching[l];
+  bool any = false;
+  for (int l = 0; l < kLegs; ++l) {
+    tally.foot_steps[l] += touching[l];
+    any = any || touching[l];
+  }
+  tally.airborne_steps += !any;
 
   auto rel = quat_relative(start.quat, root_quat);
   auto rpy = quat_to_roll_pitch_yaw(rel.data());
@@ -206,8 +217,8 @@ inline bool record_sample(const EpisodeSimulator& sim, const HexapodLayout& h, c
     return false;
   }
   for (int l = 0; l < kLegs; ++l) {
-    r.streams[(2 * l) * kSamples + t] = qpos[h.hip_qpos[l]];
-    r.streams[(2 * l + 1) * kSamples + t] = qpos[h.knee_qpos[l]];
+    r.streams[(2 * l) * kSamples + t] = h.joint_sign[0] * qpos[h.hip_qpos[l]];
+    r.streams[(2 * l + 1) * kSamples + t] = h.joint_sign[1] * qpos[h.knee_qpos[l]];
   }
   const double values[6] = {p.x, p.y, p.z, p.roll, p.pitch, p.yaw};
   for (int k = 0; k < 6; ++k) r.streams[(12 + k) * kSamples + t] = values[k];
@@ -222,13 +233,16 @@ inline void summarize(const HexapodLayout& h, const double* qpos, const EpisodeS
   for (int l = 0; l < kLegs; ++l) r.duty_factor[l] = tally.foot_steps[l] / n;
   for (int k = 0; k < 6; ++k) r.body_orientation[k] = tally.orientation_steps[k] / n;
   r.mean_contacts = tally.contact_sum / n;
+  r.airborne = tally.airborne_steps / n;
   r.final_pose = torso_pose(h, qpos);
   const double dx = r.final_pose.x - start.pose.x, dy = r.final_pose.y - start.pose.y;
   const double c = std::cos(start.pose.yaw), s = std::sin(start.pose.yaw);
+  // the rotation since the start in X-Y-Z Euler angles (its third the lab's arrival angle), and
+  // the up axis's z in the start's frame
   auto rel = quat_relative(start.quat, qpos + h.root_qpos + 3);
-  auto rpy = quat_to_roll_pitch_yaw(rel.data());
-  r.final_pose_initial = {c * dx + s * dy, -s * dx + c * dy, r.final_pose.z - start.pose.z,
-                          rpy[0],          rpy[1],           rpy[2]};
+  auto xyz = quat_to_euler_xyz(rel.data());
+  r.final_pose_initial = {c * dx + s * dy, -s * dx + c * dy, r.final_pose.z - start.pose.z, xyz[0],
+                          xyz[1],          xyz[2],           torso_angles(rel.data()).up_z};
 }
 
 }  // namespace

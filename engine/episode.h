@@ -30,8 +30,7 @@ struct EpisodePlan {
   int control_every = 0;  // steps between controller updates (50 Hz)
   int record_every = 0;   // steps between stream samples (10 Hz)
   HexapodLayout layout;
-  ServoParameters servo;                 // the joints' velocity servo, from the model
-  std::vector<signed char> leg_of_geom;  // (ngeom) leg whose foot a geom is, or -1
+  ServoParameters servo;  // the joints' velocity servo, from the model
 };
 
 // checks that the timestep (the model's, or `timestep` when positive) divides the control and

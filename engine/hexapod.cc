@@ -1,5 +1,6 @@
 #include "engine/hexapod.h"
 
+#include <algorithm>
 #include <string>
 
 #include "engine/mujoco_model.h"
@@ -31,12 +32,39 @@ int require_actuator(const mjModel* m, const std::string& name, int joint) {
   return id;
 }
 
+// the joint signs from the model's custom numeric, or the lab's when it has none
+std::array<double, 3> joint_signs(const mjModel* m) {
+  std::array<double, 3> sign{-1, 1, 1};
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, kLegJointSignsName);
+  if (id < 0) return sign;
+  if (m->numeric_size[id] != 3) {
+    throw MujocoError(std::string("numeric '") + kLegJointSignsName +
+                      "' must hold three values (hip, knee, ankle), each 1 or -1");
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double v = m->numeric_data[m->numeric_adr[id] + k];
+    if (v != 1 && v != -1) {
+      throw MujocoError(std::string("numeric '") + kLegJointSignsName + "' value " +
+                        std::to_string(v) + " is not 1 or -1");
+    }
+    sign[k] = v;
+  }
+  return sign;
+}
+
 }  // namespace
 
 HexapodLayout find_hexapod_layout(const mjModel* m) {
   HexapodLayout h;
   h.torso_body = require_id(m, mjOBJ_BODY, "torso", "body");
   h.floor_geom = require_id(m, mjOBJ_GEOM, "floor", "geom");
+  // the contact rule measures heights above the floor (contact_rule.h): a level plane
+  const double* fq = m->geom_quat + 4 * h.floor_geom;
+  const double normal_z = 1 - 2 * (fq[1] * fq[1] + fq[2] * fq[2]);
+  if (m->geom_type[h.floor_geom] != mjGEOM_PLANE || m->geom_bodyid[h.floor_geom] != 0 ||
+      normal_z < 1 - 1e-9) {
+    throw MujocoError("geom 'floor' must be a level plane on the world body");
+  }
   int root = require_joint(m, "root", mjJNT_FREE);
   if (m->jnt_bodyid[root] != h.torso_body) throw MujocoError("joint 'root' is not on body 'torso'");
   h.root_qpos = m->jnt_qposadr[root];
@@ -56,13 +84,26 @@ HexapodLayout find_hexapod_layout(const mjModel* m) {
     h.knee_actuator[l] = require_actuator(m, "knee_" + s, knee);
     h.ankle_actuator[l] = require_actuator(m, "ankle_" + s, ankle);
     h.foot_geom[l] = require_id(m, mjOBJ_GEOM, "foot_" + s, "geom");
+    const int tibia = require_id(m, mjOBJ_BODY, "tibia_" + s, "body");
+    if (m->geom_bodyid[h.foot_geom[l]] != tibia) {
+      throw MujocoError("geom 'foot_" + s + "' is not on body 'tibia_" + s + "'");
+    }
+    for (int g = m->body_geomadr[tibia]; g < m->body_geomadr[tibia] + m->body_geomnum[tibia]; ++g) {
+      if (m->geom_contype[g] || m->geom_conaffinity[g]) h.tibia_geoms[l].push_back(g);
+    }
     if (!m->jnt_limited[hip] || !m->jnt_limited[knee]) {
       throw MujocoError("joints 'hip_" + s + "' and 'knee_" + s + "' must have a range");
     }
-    h.hip_range_lo[l] = m->jnt_range[2 * hip];
-    h.hip_range_hi[l] = m->jnt_range[2 * hip + 1];
-    h.knee_range_lo[l] = m->jnt_range[2 * knee];
-    h.knee_range_hi[l] = m->jnt_range[2 * knee + 1];
+  }
+  h.joint_sign = joint_signs(m);
+  for (int l = 0; l < kLegs; ++l) {
+    const int hip = m->dof_jntid[h.hip_qvel[l]], knee = m->dof_jntid[h.knee_qvel[l]];
+    // an angle's range is its joint's range seen through the joint's sign
+    const double sh = h.joint_sign[0], sk = h.joint_sign[1];
+    h.hip_range_lo[l] = std::min(sh * m->jnt_range[2 * hip], sh * m->jnt_range[2 * hip + 1]);
+    h.hip_range_hi[l] = std::max(sh * m->jnt_range[2 * hip], sh * m->jnt_range[2 * hip + 1]);
+    h.knee_range_lo[l] = std::min(sk * m->jnt_range[2 * knee], sk * m->jnt_range[2 * knee + 1]);
+    h.knee_range_hi[l] = std::max(sk * m->jnt_range[2 * knee], sk * m->jnt_range[2 * knee + 1]);
   }
   return h;
 }

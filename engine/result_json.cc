@@ -3,7 +3,8 @@
 namespace ruda {
 
 nlohmann::json pose_to_json(const Pose& p) {
-  return {{"x", p.x}, {"y", p.y}, {"z", p.z}, {"roll", p.roll}, {"pitch", p.pitch}, {"yaw", p.yaw}};
+  return {{"x", p.x},         {"y", p.y},     {"z", p.z},      {"roll", p.roll},
+          {"pitch", p.pitch}, {"yaw", p.yaw}, {"up_z", p.up_z}};
 }
 
 nlohmann::json result_to_json(const EvaluationResult& r) {
@@ -22,6 +23,7 @@ nlohmann::json result_to_json(const EvaluationResult& r) {
       {"body_orientation", r.body_orientation},
       {"steps", r.steps},
       {"mean_contacts", r.mean_contacts},
+      {"airborne", r.airborne},
       {"max_joint_speed", r.max_joint_speed},
       {"max_joint_torque", r.max_joint_torque},
       {"streams", streams},

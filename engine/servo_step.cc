@@ -54,36 +54,17 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
     d->efc_frictionloss[r] = s.force_hi[k];
   }
   mj_fwdAcceleration(m, d);
-  w.warmstart.assign(d->qacc_warmstart, d->qacc_warmstart + nv);
   mj_fwdConstraint(m, d);
-
-  // velocity limits: a joint driven past one is held at it, and the rows solved again (a held
-  // joint changes the others' loads: repeat until none is past, at most once per servo)
-  bool held_any = false;
-  for (int round = 0; round < kServos; ++round) {
-    bool held = false;
-    for (int k = 0; k < kServos; ++k) {
-      const int r = w.row[k];
-      if (d->efc_frictionloss[r] == kHeldForceBound) continue;
-      const double v = d->qvel[s.qvel[k]], v_end = v + h * d->qacc[s.qvel[k]];
-      // each side's slack a fraction of its own limit (ctrlrange need not be symmetric)
-      const double hi = s.velocity_hi[k] * (1 + kVelocityLimitSlack);
-      const double lo = s.velocity_lo[k] * (1 + kVelocityLimitSlack);
-      const double limit = v_end > hi ? s.velocity_hi[k] : v_end < lo ? s.velocity_lo[k] : v_end;
-      if (limit == v_end) continue;
-      d->efc_aref[r] = (limit - v) / h;
-      d->efc_frictionloss[r] = kHeldForceBound;
-      // a limit is hard, as DART's: the row's softness (its regulariser) a hundredth
-      d->efc_R[r] *= kHeldRowSoftness;
-      d->efc_D[r] = 1 / d->efc_R[r];
-      held = true;
+  // no velocity-limit constraint, as the lab's DART 6.9 (servo.h): count the steps in which a
+  // load back-drives a joint past its limit
+  for (int k = 0; k < kServos; ++k) {
+    const double v_end = d->qvel[s.qvel[k]] + h * d->qacc[s.qvel[k]];
+    if (v_end > s.velocity_hi[k] * (1 + kVelocityLimitSlack) ||
+        v_end < s.velocity_lo[k] * (1 + kVelocityLimitSlack)) {
+      ++w.backdriven_steps;
+      break;
     }
-    if (!held) break;
-    held_any = true;
-    std::copy(w.warmstart.begin(), w.warmstart.end(), d->qacc_warmstart);
-    mj_fwdConstraint(m, d);
   }
-  w.held_steps += held_any;
   for (int i = 0; i < nv; ++i) {
     if (mju_isBad(d->qacc[i])) {
       mj_checkAcc(m, d);  // resets d and counts the warning, as mj_step does
@@ -91,7 +72,7 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
     }
   }
 
-  // the servo's force: its row's, or its effort where a velocity limit supplies the rest
+  // the servo's force: its row's, within the effort limits
   for (int k = 0; k < kServos; ++k) {
     d->actuator_force[s.actuator[k]] =
         std::clamp(d->efc_force[w.row[k]], s.force_lo[k], s.force_hi[k]);

@@ -12,11 +12,10 @@
 // reference acceleration to reach the command within the step, (v_cmd - v) / dt, and its bound
 // to the effort limit. So the servo's force never leaves ±effort, and the contacts see it.
 //
-// DART also enforces each joint's velocity limits (with its position limits, the lab's
-// setLimitEnforcement): a load beyond the effort cannot back-drive a joint faster than its
-// limit. Here, a joint that would end the step beyond its velocity limit has its row aimed at
-// the limit with an unbounded force, and the constraints are solved again; the servo's share
-// of that row's force is reported as its effort.
+// No velocity-limit constraint holds a joint: the lab's DART 6.9 clips the servo's command to the
+// velocity limit but enforces only position limits (velocity-limit constraints came with DART
+// 6.10), so a load beyond the effort limit can back-drive a joint past its velocity limit; the
+// DART backend makes 6.12 do the same (engine/dart/dart_model.cc).
 //
 // Everything else is MuJoCo's own step: mj_step's stages, MuJoCo's Euler integrator (joint
 // damping implicit), its contacts, solver and options. MuJoCo's actuator law is not applied
@@ -33,20 +32,14 @@ namespace ruda {
 
 // what one mjData's servo steps keep; one per thread, like the mjData
 struct ServoWorkspace {
-  std::vector<mjtNum> warmstart;  // (nv) the solver's warm start at the step's start
-  std::vector<int> row;           // (kServos) each servo's friction row in the current step
-  std::vector<int> row_of_dof;    // (nv) scratch for finding them
-  long held_steps = 0;            // steps in which a velocity limit held a joint
+  std::vector<int> row;         // (kServos) each servo's friction row in the current step
+  std::vector<int> row_of_dof;  // (nv) scratch for finding them
+  long backdriven_steps = 0;    // steps ending with a joint past its velocity limit
 };
 
-// a bound that no force of this robot reaches: a velocity-limited row's "unbounded" force
-inline constexpr double kHeldForceBound = 1e10;  // N·m
-// how far past its velocity limit (a fraction of it) a joint may end a step before the limit
-// holds it: the servo's soft row reaches 99.9 % of its command, not all of it
+// how far past its velocity limit (a fraction of it) a joint may end a step before the step
+// counts as back-driven: the servo's soft row reaches 99.9 % of its command, not all of it
 inline constexpr double kVelocityLimitSlack = 0.01;
-// a held row's regulariser relative to the servo's: near hard, so the contacts pressing the
-// joint cannot push it past its limit
-inline constexpr double kHeldRowSoftness = 0.01;
 
 // one step of d with ctrl holding the servos' velocity commands; afterwards d->actuator_force
 // holds the force each servo exerted during the step (N·m, within its effort limits). raises

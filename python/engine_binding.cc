@@ -116,8 +116,9 @@ threads 0 is one per core (OMP_NUM_THREADS when set).)")
 
 Returns a dict of numpy arrays, one row per genome in order, with ruda eval's fields: status
 (str), valid (bool), reason (str, '' when valid), final_pose and final_pose_initial_frame
-(N, 6: x y z roll pitch yaw), duty_factor (N, 6), body_orientation (N, 6), steps (int64),
-mean_contacts, max_joint_speed (rad/s), max_joint_torque (N m), streams (N, 18, 30).
+(N, 6: x y z roll pitch yaw; the paper's angles in the world frame, X-Y-Z Euler angles in the
+initial frame), up_z (N: the final up axis's z, -1 on its back), duty_factor (N, 6),
+body_orientation (N, 6), steps (int64), mean_contacts, airborne, max_joint_speed (rad/s), max_joint_torque (N m), streams (N, 18, 30).
 The GIL is released while the batch runs.)")
       .def_property_readonly("model_path", &Engine::model_path)
       .def_property_readonly("threads", &Engine::threads, "simulation threads")

@@ -54,6 +54,10 @@ py::dict results_to_dict(const std::vector<EvaluationResult>& results) {
   d["reason"] = strings(results, true);
   d["final_pose"] = pose_array(results, &EvaluationResult::final_pose);
   d["final_pose_initial_frame"] = pose_array(results, &EvaluationResult::final_pose_initial);
+  d["up_z"] = rows<double>(results, 1, [](const EvaluationResult& r, double* o) {
+    *o = r.final_pose.up_z;
+    return o + 1;
+  });
   d["duty_factor"] = rows<double>(results, kLegs, [](const EvaluationResult& r, double* o) {
     return std::copy(r.duty_factor.begin(), r.duty_factor.end(), o);
   });
@@ -71,6 +75,7 @@ py::dict results_to_dict(const std::vector<EvaluationResult>& results) {
     });
   };
   d["mean_contacts"] = scalar(&EvaluationResult::mean_contacts);
+  d["airborne"] = scalar(&EvaluationResult::airborne);
   d["max_joint_speed"] = scalar(&EvaluationResult::max_joint_speed);
   d["max_joint_torque"] = scalar(&EvaluationResult::max_joint_torque);
   // stream-major in the result (streams[s * kSamples + t]): the rows of an (18, 30) block
@@ -149,6 +154,10 @@ std::vector<EvaluationResult> results_from_mapping(const py::object& results) {
     r.final_pose_initial = pose_row(initial, i);
     std::copy(duty.data(i, 0), duty.data(i, 0) + kLegs, r.duty_factor.begin());
     std::copy(orientation.data(i, 0), orientation.data(i, 0) + 6, r.body_orientation.begin());
+  }
+  if (has(results, "up_z")) {
+    auto up = field(results, "up_z", n, 0);
+    for (py::ssize_t i = 0; i < n; ++i) out[i].final_pose.up_z = up.data()[i];
   }
   if (has(results, "valid")) {
     auto valid =

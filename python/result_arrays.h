@@ -13,7 +13,7 @@ namespace ruda::python {
 
 // every field ruda eval writes (engine/result_json.cc), under the same names: status, valid,
 // reason, final_pose and final_pose_initial_frame (N x 6: x y z roll pitch yaw), duty_factor,
-// body_orientation (N x 6), steps, mean_contacts, max_joint_speed, max_joint_torque (N),
+// body_orientation (N x 6), steps, mean_contacts, airborne, max_joint_speed, max_joint_torque (N),
 // streams (N x 18 x 30); results in batch order
 pybind11::dict results_to_dict(const std::vector<EvaluationResult>& results);
 

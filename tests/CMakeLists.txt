@@ -12,6 +12,7 @@ add_executable(engine_tests
   engine/genome_file_test.cc
   engine/mpi/mpi_messages_test.cc
   engine/mujoco_model_test.cc
+  engine/contact_rule_test.cc
   engine/orientation_test.cc
   engine/replay_test.cc
   engine/result_queue_test.cc

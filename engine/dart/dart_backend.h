@@ -31,9 +31,13 @@
 
 namespace ruda {
 
+// the collision detector a DART world uses unless told otherwise: Bullet, as the lab's AURORA
+// hexapod (fit_hexapod.hpp); ode, fcl or dart on request (docs: engines)
+inline constexpr const char* kDefaultDartCollision = "bullet";
+
 struct DartOptions {
-  double timestep = 0;            // s; 0: the model's
-  std::string collision = "ode";  // ode (default), bullet, fcl or dart: see README
+  double timestep = 0;                            // s; 0: the model's
+  std::string collision = kDefaultDartCollision;  // bullet, ode, fcl or dart
 };
 
 // what DART made of a MuJoCo body and joint, for checks against the mjModel

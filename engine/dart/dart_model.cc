@@ -9,12 +9,16 @@
 #include <dart/collision/bullet/BulletCollisionDetector.hpp>
 #include <dart/collision/ode/OdeCollisionDetector.hpp>
 #include <dart/dart.hpp>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/contact_rule.h"
 #include "engine/dart/dart_backend.h"
+#include "engine/hexapod.h"
+#include "engine/mujoco_model.h"
 #include "engine/servo.h"
 
 namespace ruda {
@@ -79,8 +83,9 @@ struct Translation {
   int root_body = -1;
   std::vector<HingeSlot> hinges;  // in DART dof order of the robot's hinges
   std::vector<Actuator> actuators;
-  std::vector<std::string> body_names;   // DART body node per MuJoCo body ("" for the world)
-  std::vector<int> foot_leg_of_geom;     // MuJoCo geom -> leg (-1)
+  std::vector<std::string> body_names;  // DART body node per MuJoCo body ("" for the world)
+  std::vector<std::pair<int, int>> tibia_geoms;  // (geom, leg) for the contact rule
+  double floor_z = 0;
   std::vector<std::string> shape_names;  // DART shape node name per MuJoCo geom ("" if none)
   std::string floor_shape;
 };
@@ -100,13 +105,10 @@ class DartSimulator final : public EpisodeSimulator {
     for (const auto& h : t.hinges) {
       dofs_.push_back(robot_->getJoint(name_of(t.m, mjOBJ_JOINT, h.joint))->getDof(0));
     }
-    for (int g = 0; g < t.m->ngeom; ++g) {
-      if (t.foot_leg_of_geom[g] >= 0 && !t.shape_names[g].empty()) {
-        feet_.emplace_back(find_shape(t.shape_names[g]), t.foot_leg_of_geom[g]);
-      }
+    for (const auto& [g, leg] : t.tibia_geoms) {
+      if (!t.shape_names[g].empty())
+        tibia_shapes_.push_back({find_shape(t.shape_names[g]), g, leg});
     }
-    floor_ = t.floor_shape.empty() ? nullptr
-                                   : world_->getSkeleton("ground")->getShapeNode(t.floor_shape);
     qpos_.assign(t.m->nq, 0);
     qvel_.assign(t.m->nv, 0);
     ctrl_.assign(t.m->nu, 0);
@@ -132,14 +134,15 @@ class DartSimulator final : public EpisodeSimulator {
       FreeJoint::setTransformOf(root_, pose(q, q + 3));
     }
     std::fill(ctrl_.begin(), ctrl_.end(), 0.0);
+    touching_.fill(false);
     world_->setTime(0);
     mirror();
   }
   void prepare() override { mirror(); }
 
   void step() override {
-    // servos get their velocity command (setCommand clips it to the joint's velocity limits;
-    // the constraint solver bounds its force by the effort limits); the other actuators the
+    // servos get their velocity command, clipped to ctrlrange (the velocity limits: make_servo);
+    // the constraint solver bounds its force by the effort limits; the other actuators the
     // model's torque law, as MuJoCo computes it for a joint transmission
     std::vector<double>& force = force_;
     force.assign(dofs_.size(), 0.0);
@@ -159,6 +162,8 @@ class DartSimulator final : public EpisodeSimulator {
     for (std::size_t i = 0; i < dofs_.size(); ++i) {
       if (!servo_dof_[i]) dofs_[i]->setForce(force[i]);
     }
+    // the contact rule on the state whose contacts this step solves
+    touch_tibias();
     // this step's joint impulses alone, so the servo's force can be read back
     robot_->clearConstraintImpulses();
     world_->step();  // clears forces and commands afterwards
@@ -173,8 +178,9 @@ class DartSimulator final : public EpisodeSimulator {
 
   // a servo's force: the joint's constraint impulse of the last step over the timestep,
   // clipped to the effort range. DART 6.12 gives each joint one constraint row: the servo's,
-  // or while the joint is at a position or velocity limit the limit's, whose force is unbounded
-  // and which replaces the servo for that step; clipped, such a step reads as the effort
+  // or while the joint is at a position limit the limit's, whose force is unbounded and which
+  // replaces the servo for that step (DART 6.9 kept both); clipped, such a step reads as the
+  // effort
   double actuator_force(int a) const override {
     const Actuator& act = t_.actuators.at(a);
     if (!act.servo) return force_.empty() ? 0.0 : force_[act.dof];
@@ -183,16 +189,8 @@ class DartSimulator final : public EpisodeSimulator {
   }
 
   int contacts(std::array<bool, kLegs>& touching) const override {
-    touching.fill(false);
-    const auto& result = world_->getLastCollisionResult();
-    for (const auto& c : result.getContacts()) {
-      const auto* a = c.collisionObject1->getShapeFrame();
-      const auto* b = c.collisionObject2->getShapeFrame();
-      for (const auto& [shape, leg] : feet_) {
-        if ((a == shape && b == floor_) || (b == shape && a == floor_)) touching[leg] = true;
-      }
-    }
-    return static_cast<int>(result.getNumContacts());
+    touching = touching_;
+    return static_cast<int>(world_->getLastCollisionResult().getNumContacts());
   }
 
   Status trouble(std::string* reason) const override {
@@ -213,6 +211,23 @@ class DartSimulator final : public EpisodeSimulator {
       }
     }
     return nullptr;
+  }
+
+  // which tibias touch the floor by the contact rule (contact_rule.h), from the shapes' poses
+  void touch_tibias() {
+    const mjModel* m = t_.m;
+    touching_.fill(false);
+    for (const TibiaShape& s : tibia_shapes_) {
+      const Eigen::Isometry3d& T = s.node->getWorldTransform();
+      double pos[3], mat[9];
+      for (int r = 0; r < 3; ++r) {
+        pos[r] = T.translation()[r];
+        for (int c = 0; c < 3; ++c) mat[3 * r + c] = T.linear()(r, c);
+      }
+      touching_[s.leg] =
+          touching_[s.leg] ||
+          touches_floor(m->geom_type[s.geom], m->geom_size + 3 * s.geom, pos, mat, t_.floor_z);
+    }
   }
 
   // DART's state written into MuJoCo's qpos / qvel layout
@@ -249,8 +264,12 @@ class DartSimulator final : public EpisodeSimulator {
   SkeletonPtr robot_;
   BodyNode* root_ = nullptr;
   std::vector<DegreeOfFreedom*> dofs_;
-  std::vector<std::pair<const ShapeNode*, int>> feet_;
-  const ShapeNode* floor_ = nullptr;
+  struct TibiaShape {
+    const ShapeNode* node;
+    int geom, leg;
+  };
+  std::vector<TibiaShape> tibia_shapes_;
+  std::array<bool, kLegs> touching_{};
   std::vector<double> qpos_, qvel_, ctrl_, force_;
   std::vector<bool> servo_dof_;  // driven by Joint::SERVO
 };
@@ -524,7 +543,6 @@ SkeletonPtr build_robot(const mjModel* m, int floor, Translation& t) {
   SkeletonPtr robot = Skeleton::create("robot");
   t.body_names.assign(m->nbody, "");
   t.shape_names.assign(m->ngeom, "");
-  t.foot_leg_of_geom.assign(m->ngeom, -1);
   std::vector<BodyNode*> node(m->nbody, nullptr);
   for (int b = 1; b < m->nbody; ++b) {
     BodyNode* n = add_body(*robot, node[m->body_parentid[b]], m, b, servo_joint, t);
@@ -536,11 +554,18 @@ SkeletonPtr build_robot(const mjModel* m, int floor, Translation& t) {
   return robot;
 }
 
-// the feet, by the hexapod's names, for the duty factor
-void mark_feet(const mjModel* m, Translation& t) {
+// the hexapod's tibias, for the duty factor's contact rule; none in a model that is not the
+// hexapod (the backend translates any model it can)
+void mark_tibias(const mjModel* m, Translation& t) {
+  HexapodLayout h;
+  try {
+    h = find_hexapod_layout(m);
+  } catch (const MujocoError&) {
+    return;
+  }
+  t.floor_z = m->geom_pos[3 * h.floor_geom + 2];
   for (int l = 0; l < kLegs; ++l) {
-    const int g = mj_name2id(m, mjOBJ_GEOM, ("foot_" + std::to_string(l)).c_str());
-    if (g >= 0) t.foot_leg_of_geom[g] = l;
+    for (int g : h.tibia_geoms[l]) t.tibia_geoms.emplace_back(g, l);
   }
 }
 
@@ -562,8 +587,12 @@ Actuator actuator_law(const mjModel* m, int a, int dof) {
   return act;
 }
 
-// a velocity actuator becomes DART's servo, with the actuator's ranges as the joint's velocity
-// and effort limits (robot_dart's set_actuator_types("servo"))
+// a velocity actuator becomes DART's servo (robot_dart's set_actuator_types("servo")), with the
+// actuator's forcerange as the joint's effort limits. The lab's DART 6.9 clipped a servo's
+// command to the velocity limits and enforced no velocity-limit constraint; 6.12 enforces the
+// velocity limits with the position limits (one setLimitEnforcement). So the joint's velocity
+// limits stay unbounded and step() clips the command to ctrlrange itself: 6.9's behaviour
+// (a load beyond the effort can back-drive the joint past its velocity limit)
 void make_servo(Skeleton& robot, const mjModel* m, int a, Actuator& act) {
   if (!act.ctrl_limited || !act.force_limited) {
     throw untranslatable("actuator '" + name_of(m, mjOBJ_ACTUATOR, a) +
@@ -572,8 +601,8 @@ void make_servo(Skeleton& robot, const mjModel* m, int a, Actuator& act) {
   act.servo = true;
   auto* joint = robot.getJoint(name_of(m, mjOBJ_JOINT, m->actuator_trnid[2 * a]));
   joint->setActuatorType(dart::dynamics::Joint::SERVO);
-  joint->setVelocityLowerLimit(0, act.ctrl_lo);
-  joint->setVelocityUpperLimit(0, act.ctrl_hi);
+  joint->setVelocityLowerLimit(0, -std::numeric_limits<double>::infinity());
+  joint->setVelocityUpperLimit(0, std::numeric_limits<double>::infinity());
   joint->setForceLowerLimit(0, act.force_lo);
   joint->setForceUpperLimit(0, act.force_hi);
 }
@@ -648,7 +677,7 @@ void Model::build(const mjModel* m, const DartOptions& o) {
   if (geoms.floor >= 0) add_floor(m, geoms, t_);
   SkeletonPtr robot = build_robot(m, geoms.floor, t_);
   t_.world->addSkeleton(robot);
-  mark_feet(m, t_);
+  mark_tibias(m, t_);
   add_actuators(m, *robot, t_);
 }
 

@@ -13,7 +13,7 @@ namespace {
 // a result's every field is encoded below: a new field must be added there (and to the
 // round-trip test) before this size is updated (libstdc++'s layout)
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(EvaluationResult) == 4592, "EvaluationResult changed: update its encoding");
+static_assert(sizeof(EvaluationResult) == 4616, "EvaluationResult changed: update its encoding");
 #endif
 
 // the first 8 bytes of every message: kind and protocol version ("RUDAPI03": setup carries the
@@ -57,12 +57,12 @@ void read_fixed(BinaryReader& r, std::array<double, N>& a) {
 }
 
 void write_pose(MessageWriter& w, const Pose& p) {
-  for (double x : {p.x, p.y, p.z, p.roll, p.pitch, p.yaw}) w.value(x);
+  for (double x : {p.x, p.y, p.z, p.roll, p.pitch, p.yaw, p.up_z}) w.value(x);
 }
 
 Pose read_pose(BinaryReader& r) {
   Pose p;
-  for (double* x : {&p.x, &p.y, &p.z, &p.roll, &p.pitch, &p.yaw}) *x = r.value<double>();
+  for (double* x : {&p.x, &p.y, &p.z, &p.roll, &p.pitch, &p.yaw, &p.up_z}) *x = r.value<double>();
   return p;
 }
 
@@ -79,6 +79,7 @@ void write_result(MessageWriter& w, const EvaluationResult& e) {
   w.value(e.max_joint_torque);
   w.value(e.steps);
   w.value(e.mean_contacts);
+  w.value(e.airborne);
 }
 
 void read_result(BinaryReader& r, EvaluationResult& e) {
@@ -96,6 +97,7 @@ void read_result(BinaryReader& r, EvaluationResult& e) {
   e.max_joint_torque = r.value<double>();
   e.steps = r.value<std::int64_t>();
   e.mean_contacts = r.value<double>();
+  e.airborne = r.value<double>();
 }
 
 }  // namespace

@@ -95,9 +95,9 @@ std::string distribution_rows(const TimestepComparison& t) {
             format_number(d->mean_x) + "," + format_number(d->mean_y) + "," +
             format_number(d->std_x) + "," + format_number(d->std_y) + "," +
             format_number(d->mean_distance) + "," + format_number(d->mean_duty) + "," +
-            format_number(d->max_joint_speed) + "," + format_number(d->max_joint_torque) + "," +
-            std::to_string(d->cells[0]) + "," + std::to_string(d->cells[1]) + "," +
-            std::to_string(d->cells[2]) + "\n";
+            format_number(d->airborne) + "," + format_number(d->max_joint_speed) + "," +
+            format_number(d->max_joint_torque) + "," + std::to_string(d->cells[0]) + "," +
+            std::to_string(d->cells[1]) + "," + std::to_string(d->cells[2]) + "\n";
   }
   return rows;
 }
@@ -188,7 +188,8 @@ std::string compare_summary(const CompareReport& r) {
       << format_number(c.a.mean_duty, 3) << " vs " << format_number(c.b.mean_duty, 3)
       << "; KS statistic final x " << format_number(c.overlap.ks_final_x, 3) << ", y "
       << format_number(c.overlap.ks_final_y, 3) << ", duty " << format_number(c.overlap.ks_duty, 3)
-      << "\n"
+      << "; airborne share of steps " << format_number(c.a.airborne, 3) << " vs "
+      << format_number(c.b.airborne, 3) << "\n"
       << "- servos: largest joint speed MuJoCo " << format_number(c.a.max_joint_speed, 3)
       << " rad/s, DART " << format_number(c.b.max_joint_speed, 3)
       << " rad/s; largest actuator force MuJoCo " << format_number(c.a.max_joint_torque, 3)
@@ -226,7 +227,7 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
                       {"dart_version", "6.12"},
                       {"timesteps", nlohmann::json::array()}};
   std::string distributions =
-      "timestep,engine,valid,mean_x,mean_y,std_x,std_y,mean_distance,mean_duty,"
+      "timestep,engine,valid,mean_x,mean_y,std_x,std_y,mean_distance,mean_duty,airborne,"
       "max_joint_speed,max_joint_torque,cells_navigation,cells_forward,cells_halfroll\n";
   std::string speed =
       "timestep,mujoco_steps_per_s,dart_steps_per_s,ratio,mujoco_evals_per_s,dart_evals_per_s\n";

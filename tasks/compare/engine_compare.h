@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/dart/dart_backend.h"
 #include "engine/evaluation.h"
 #include "tasks/compare/engine_comparison.h"
 #include "tasks/compare/reference_cases.h"
@@ -15,9 +16,9 @@
 namespace ruda {
 
 struct CompareOptions {
-  std::vector<double> timesteps;  // empty: the model's
-  std::string collision = "ode";  // DART's collision detector
-  int threads = 0;                // both engines; 0: every core
+  std::vector<double> timesteps;                  // empty: the model's
+  std::string collision = kDefaultDartCollision;  // DART's collision detector
+  int threads = 0;                                // both engines; 0: every core
 };
 
 // one engine's rate on the set: simulated steps and evaluations per second of wall time

@@ -45,6 +45,7 @@ Distribution distribution_of(const std::vector<EvaluationResult>& results) {
     syy += y * y;
     d.mean_distance += std::hypot(r.final_pose_initial.x, r.final_pose_initial.y);
     d.mean_duty += mean_duty(r);
+    d.airborne += r.airborne;
     d.max_joint_speed = std::max(d.max_joint_speed, r.max_joint_speed);
     d.max_joint_torque = std::max(d.max_joint_torque, r.max_joint_torque);
     const auto c = descriptor_cells(r);
@@ -60,6 +61,7 @@ Distribution distribution_of(const std::vector<EvaluationResult>& results) {
     d.std_y = std::sqrt(std::max(0.0, syy / n - d.mean_y * d.mean_y));
     d.mean_distance /= n;
     d.mean_duty /= n;
+    d.airborne /= n;
   }
   for (int t = 0; t < 3; ++t) d.cells[t] = static_cast<int>(cells[t].size());
   return d;
@@ -174,6 +176,7 @@ nlohmann::json to_json(const SetComparison& c) {
                           {"std_y", d.std_y},
                           {"mean_distance", d.mean_distance},
                           {"mean_duty_factor", d.mean_duty},
+                          {"airborne", d.airborne},
                           {"max_joint_speed", d.max_joint_speed},
                           {"max_joint_torque", d.max_joint_torque},
                           {"cells", cells}};

@@ -38,6 +38,7 @@ struct Distribution {
   double mean_x = 0, mean_y = 0, std_x = 0, std_y = 0;  // final position, world frame
   double mean_distance = 0;                             // from the start
   double mean_duty = 0;
+  double airborne = 0;  // mean fraction of steps with no tibia on the floor
   double max_joint_speed = 0, max_joint_torque = 0;  // largest over the set (rad/s, N·m)
   std::array<int, 3> cells{};                        // distinct cells filled, per task grid
 };

@@ -142,6 +142,7 @@ RunPageData run_page_data(const RunRecord& record, const std::vector<std::size_t
   std::string details =
       "// written by ruda explore from " + run_dir + "\nwindow.RUDA_DETAILS = {\n";
   details += "\"final_pose\":" + js_numbers(feature_block(a, kFeatureFinalPose, 6)) + ",\n";
+  details += "\"up_z\":" + js_numbers(feature_block(a, kFeatureUpZ, 1)) + ",\n";
   details += "\"duty_factor\":" + js_numbers(feature_block(a, kFeatureDutyFactor, 6)) + ",\n";
   details +=
       "\"body_orientation\":" + js_numbers(feature_block(a, kFeatureBodyOrientation, 6)) + "\n};\n";

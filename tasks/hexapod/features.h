@@ -12,6 +12,8 @@ inline double final_y(const Individual& i) { return i.features[kFeatureFinalPose
 inline double final_roll(const Individual& i) { return i.features[kFeatureFinalPose + 3]; }
 inline double final_pitch(const Individual& i) { return i.features[kFeatureFinalPose + 4]; }
 inline double final_yaw(const Individual& i) { return i.features[kFeatureFinalPose + 5]; }
+// z of the torso's up axis at the end: +1 upright, -1 on its back
+inline double final_up_z(const Individual& i) { return i.features[kFeatureUpZ]; }
 
 // displacement over the episode in the torso's frame at its start: (x, y, yaw)
 struct Displacement {

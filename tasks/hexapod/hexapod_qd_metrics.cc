@@ -25,7 +25,8 @@ double qd_fitness(TaskKind task, const Individual& e) {
 }
 
 double qd_score_offset(TaskKind task) {
-  return task == TaskKind::kForward ? -kMaxHorizontalTravel : -std::numbers::pi;
+  if (task == TaskKind::kForward) return -kMaxHorizontalTravel;
+  return task == TaskKind::kHalfRoll ? -1.5 * std::numbers::pi : -std::numbers::pi;
 }
 
 std::string qd_fitness_description(TaskKind task) {

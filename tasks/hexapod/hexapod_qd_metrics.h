@@ -6,9 +6,10 @@
 //            -|pitch_T + pi/2| (rad). AURORA, MES and HC optimise it, and for their elites it
 //            is the archive's own fitness, bit for bit; RUDA and R-MeS have no QD fitness, and
 //            the same function is measured on theirs
-//   offset   the fitness's lower bound: -pi for navigation and halfroll (an angle error of at
-//            most pi; pitch lies in [-pi/2, pi/2]); -10 m for forward (a valid episode's torso
-//            ends within kMaxHorizontalTravel = 10 m of its start at the origin)
+//   offset   the fitness's lower bound: -pi for navigation (an angle error of at most pi),
+//            -3 pi / 2 for halfroll (the paper's pitch lies in [-pi, pi], orientation.h);
+//            -10 m for forward (a valid episode's torso ends within kMaxHorizontalTravel = 10 m
+//            of its start at the origin)
 //   grids    the Duty-Factor and the Body-Orientation spaces (hand_coded_grids.h), 5^6 = 15 625
 //            cells each, the grids of the paper's Fig. 6
 #pragma once

@@ -13,6 +13,7 @@ Individual individual_from_result(const EvaluationResult& r, const FitnessFuncti
   ind.features.insert(ind.features.end(), r.duty_factor.begin(), r.duty_factor.end());
   ind.features.insert(ind.features.end(), r.body_orientation.begin(), r.body_orientation.end());
   ind.features.insert(ind.features.end(), {r.max_joint_speed, r.max_joint_torque});
+  ind.features.push_back(r.final_pose.up_z);
   ind.fitness = fitness ? fitness(r) : kNoFitness;
   if (descriptor) ind.hand_descriptor = descriptor(r);
   return ind;

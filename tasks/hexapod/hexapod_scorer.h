@@ -15,13 +15,14 @@ using DescriptorFunction = std::function<Eigen::VectorXd(const EvaluationResult&
 
 // Individual::features layout, for every task: final pose (x y z roll pitch yaw), final pose in
 // the initial frame (same order), duty factor (6), body orientation (6), the servos' extremes
-// (max joint speed in rad/s, max actuator force in N·m)
+// (max joint speed in rad/s, max actuator force in N·m), the final up axis's z (up_z)
 inline constexpr int kFeatureFinalPose = 0;
 inline constexpr int kFeatureFinalPoseInitial = 6;
 inline constexpr int kFeatureDutyFactor = 12;
 inline constexpr int kFeatureBodyOrientation = 18;
 inline constexpr int kFeatureServoExtremes = 24;
-inline constexpr int kFeatureCount = 26;
+inline constexpr int kFeatureUpZ = 26;
+inline constexpr int kFeatureCount = 27;
 
 // the Individual an evaluation result makes (genome left empty: the loop sets it)
 Individual individual_from_result(const EvaluationResult& r, const FitnessFunction& fitness,

@@ -32,7 +32,8 @@ constexpr int kFullCaptionHeight = 400;  // frames at least this tall get the fu
 std::string pose_text(const Pose& p) {
   return "x " + format_fixed(p.x, 2) + "  y " + format_fixed(p.y, 2) + "  z " +
          format_fixed(p.z, 2) + "  roll " + format_fixed(p.roll, 2) + "  pitch " +
-         format_fixed(p.pitch, 2) + "  yaw " + format_fixed(p.yaw, 2);
+         format_fixed(p.pitch, 2) + "  yaw " + format_fixed(p.yaw, 2) + "  up_z " +
+         format_fixed(p.up_z, 2);
 }
 
 // a descriptor's first coordinates; the rest elided
@@ -215,8 +216,13 @@ std::vector<RenderItem> render_items_from_run(const std::string& dir,
   for (std::size_t row : select_elites(selection, archive, task, seed)) {
     const Individual& e = archive.elites[row];
     const auto& f = e.features;
-    const Pose stored{f[kFeatureFinalPose + 0], f[kFeatureFinalPose + 1], f[kFeatureFinalPose + 2],
-                      f[kFeatureFinalPose + 3], f[kFeatureFinalPose + 4], f[kFeatureFinalPose + 5]};
+    const Pose stored{f[kFeatureFinalPose + 0],
+                      f[kFeatureFinalPose + 1],
+                      f[kFeatureFinalPose + 2],
+                      f[kFeatureFinalPose + 3],
+                      f[kFeatureFinalPose + 4],
+                      f[kFeatureFinalPose + 5],
+                      f[kFeatureUpZ]};
     const double score = elite_task_score(task, e);
     RenderItem item;
     item.genome = e.genome;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/dart/dart_backend.h"
 #include "engine/evaluation.h"
 #include "engine/mujoco_model.h"
 #include "engine/render/offscreen_renderer.h"
@@ -30,7 +31,7 @@ struct RenderSettings {
   bool montage = false;           // one video with every behaviour in turn
   int threads = 0;                // replay threads; 0: every core
   std::string engine = "mujoco";  // the engine the replays run on: mujoco or dart (a run's own)
-  std::string dart_collision = "ode";
+  std::string dart_collision = kDefaultDartCollision;
 
   // throws std::invalid_argument naming the option that is out of range
   void validate() const;

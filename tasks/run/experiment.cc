@@ -180,7 +180,21 @@ void Experiment::resume() {
   saved.erase("threads");
   current.erase("threads");
   if (saved != current) {
-    throw std::runtime_error(ckpt.string() + " belongs to another configuration");
+    // name the first key that differs: an earlier build's run lacks robot_revision
+    std::string key;
+    for (const auto& [k, v] : current.items()) {
+      if (!saved.contains(k) || saved[k] != v) {
+        key = k;
+        break;
+      }
+    }
+    for (const auto& [k, v] : saved.items()) {
+      if (key.empty() && !current.contains(k)) key = k;
+    }
+    const std::string was = saved.contains(key) ? saved[key].dump() : "absent";
+    const std::string now = current.contains(key) ? current[key].dump() : "absent";
+    throw std::runtime_error(ckpt.string() + " belongs to another configuration (" + key + ": " +
+                             was + " in the checkpoint, " + now + " now)");
   }
   loop_->restore(d.counters);
   loop_->rng().set_state(d.rng_state);

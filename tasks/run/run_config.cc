@@ -118,6 +118,7 @@ const std::vector<Field>& fields() {
       text("engine", &RunConfig::engine, [](const std::string& s) { check_engine_name(s); }),
       text("dart_collision", &RunConfig::dart_collision,
            [](const std::string& s) { check_dart_collision(s); }),
+      integer("robot_revision", &RunConfig::robot_revision, kRobotRevision, kRobotRevision),
       integer("batch_size", &RunConfig::batch_size, 1, 1'000'000),
       integer("initial_batches", &RunConfig::initial_batches, 1, 1000),
       integer("target_size", &RunConfig::target_size, 0, 10'000'000),

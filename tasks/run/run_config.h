@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/dart/dart_backend.h"
+#include "engine/hexapod.h"
 #include "qd/nn/conv_autoencoder.h"
 #include "qd/qd_loop.h"
 #include "tasks/hexapod/qd_tasks.h"
@@ -36,7 +38,9 @@ struct RunConfig {
   // the simulator: "mujoco", or "dart" (the paper's, engine/dart/dart_backend.h: about 3x
   // slower, local threads only) with its collision detector (ode, bullet, fcl or dart)
   std::string engine = "mujoco";
-  std::string dart_collision = "ode";
+  std::string dart_collision = kDefaultDartCollision;
+  // the engine's robot revision (engine/hexapod.h): recorded, never chosen
+  int robot_revision = kRobotRevision;
 
   int batch_size = 128;
   int initial_batches = 2;

@@ -91,9 +91,13 @@ nlohmann::json write_archive_arrays(const fs::path& folder, const Archive& a,
   put("descriptors", npy_bytes(descriptors, {n, d}), {n, d}, "float64", "descriptor of each elite");
   put("fitness", npy_bytes(fitness, {n}), {n}, "float64", "QD fitness (NaN: the variant has none)");
   put("final_pose", npy_bytes(feature(kFeatureFinalPose, 6), {n, 6}), {n, 6}, "float64",
-      "final torso x y z roll pitch yaw, world frame");
+      "final torso x y z and the paper's roll pitch yaw (pitch +pi/2 upright, -pi/2 on its back), "
+      "world frame");
   put("final_pose_initial", npy_bytes(feature(kFeatureFinalPoseInitial, 6), {n, 6}), {n, 6},
-      "float64", "final torso pose in the initial frame");
+      "float64",
+      "final torso pose in the initial frame (roll pitch yaw: X-Y-Z Euler angles of the rotation)");
+  put("up_z", npy_bytes(feature(kFeatureUpZ, 1), {n}), {n}, "float64",
+      "z of the torso's final up axis: +1 upright, -1 on its back");
   put("duty_factor", npy_bytes(feature(kFeatureDutyFactor, 6), {n, 6}), {n, 6}, "float64",
       "fraction of steps each foot touches the floor");
   put("body_orientation", npy_bytes(feature(kFeatureBodyOrientation, 6), {n, 6}), {n, 6}, "float64",
@@ -120,7 +124,8 @@ nlohmann::json write_archive_arrays(const fs::path& folder, const Archive& a,
 std::string archive_csv(const Archive& a, const std::vector<double>& descriptors, std::size_t d,
                         const std::vector<std::uint8_t>& member) {
   const std::size_t n = a.size();
-  std::string csv = "id,fitness,in_buffer,x,y,z,roll,pitch,yaw,x_initial,y_initial,yaw_initial";
+  std::string csv =
+      "id,fitness,in_buffer,x,y,z,roll,pitch,yaw,up_z,x_initial,y_initial,yaw_initial";
   // appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "literal" + std::string
   auto cell = [&csv](const std::string& text) {
     csv += ',';
@@ -138,7 +143,9 @@ std::string archive_csv(const Archive& a, const std::vector<double>& descriptors
     csv += std::to_string(e.id);
     cell(number(e.fitness));
     cell(std::to_string(member[i]));
-    for (int k : {0, 1, 2, 3, 4, 5, 6, 7, 11}) cell(number(f[kFeatureFinalPose + k]));
+    for (int k : {0, 1, 2, 3, 4, 5}) cell(number(f[kFeatureFinalPose + k]));
+    cell(number(f[kFeatureUpZ]));
+    for (int k : {6, 7, 11}) cell(number(f[kFeatureFinalPose + k]));
     for (int k = 0; k < 14; ++k) cell(number(f[kFeatureDutyFactor + k]));
     for (std::size_t k = 0; k < d; ++k) cell(number(descriptors[i * d + k]));
     csv += '\n';
@@ -200,7 +207,7 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
                  pose_initial = load("final_pose_initial"), duty = load("duty_factor"),
                  orientation = load("body_orientation"), extremes = load("servo_extremes"),
                  observations = load("observations"), ids = load("ids"),
-                 in_buffer = load("in_buffer");
+                 in_buffer = load("in_buffer"), up_z = load("up_z");
   const std::size_t n = genomes.rows();
   using Field = std::tuple<const char*, const NpyArray*, std::size_t>;  // width 0: any
   for (const auto& [name, a, width] :
@@ -211,6 +218,7 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
                                     {"duty_factor", &duty, 6},
                                     {"body_orientation", &orientation, 6},
                                     {"servo_extremes", &extremes, 2},
+                                    {"up_z", &up_z, 1},
                                     {"observations", &observations, 0},
                                     {"ids", &ids, 1},
                                     {"in_buffer", &in_buffer, 1}}) {
@@ -239,6 +247,7 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
     std::copy_n(orientation.values.begin() + i * 6, 6,
                 e.features.begin() + kFeatureBodyOrientation);
     std::copy_n(extremes.values.begin() + i * 2, 2, e.features.begin() + kFeatureServoExtremes);
+    e.features[kFeatureUpZ] = up_z.values[i];
     e.fitness = fitness.values[i];
     e.id = static_cast<std::int64_t>(ids.values[i]);
     for (std::size_t k = 0; k < d; ++k) r.descriptors(i, k) = descriptors.values[i * d + k];

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <regex>
+#include <utility>
 
 #include "engine/controller.h"
 #include "engine/random_genomes.h"
@@ -14,6 +17,11 @@ namespace {
 
 using testing::hexapod_model;
 using testing::results_identical;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
 
 class EpisodeTest : public ::testing::Test {
  protected:
@@ -34,9 +42,68 @@ TEST_F(EpisodeTest, StandsStillUnderNeutralControl) {
   EXPECT_GT(z3, 0.10);
   EXPECT_LT(std::abs(z3 - z1), 0.005);
   EXPECT_LT(std::hypot(r.final_pose.x, r.final_pose.y), 0.005);
+  // upright and level: the paper's pitch pi/2 (orientation.h)
   EXPECT_LT(std::abs(r.final_pose.roll), 0.01);
-  EXPECT_LT(std::abs(r.final_pose.pitch), 0.01);
+  EXPECT_LT(std::abs(r.final_pose.pitch - M_PI / 2), 0.01);
   EXPECT_LT(std::abs(r.final_pose.yaw), 0.01);
+  EXPECT_GT(r.final_pose.up_z, 0.9999);
+  // airborne only while it drops onto its feet from the start's 0.15 m
+  EXPECT_LT(r.airborne, 0.05);
+}
+
+// a genome whose network outputs constants: all weights zero, the output biases giving
+// tanh = hip on the hips and knee on the knees
+Genome constant_targets(double hip, double knee) {
+  Genome g(kGenomeSize, 0.0);
+  for (int l = 0; l < kLegs; ++l) {
+    g[296 + 2 * l] = std::atanh(hip);
+    g[296 + 2 * l + 1] = std::atanh(knee);
+  }
+  return g;
+}
+
+TEST_F(EpisodeTest, AConstantKneeTargetStandsTheTorsoWhereTheLabsKinematicsPutIt) {
+  // the lab's leg: the ankle's joint target equals the knee's, so the tibia stays vertical
+  // and the knee angle beta lowers the foot by 0.081 sin(beta) below the femur's root; the
+  // foot's lowest point is 0.11095 + 0.025 below the ankle
+  for (auto [knee, beta] : {std::pair{0.5, M_PI / 4}, {-0.5, -M_PI / 4}}) {
+    EvaluationResult r = run(constant_targets(0, knee));
+    ASSERT_TRUE(r.valid()) << r.reason;
+    const double expected = 0.081 * std::sin(beta) + 0.11095 + 0.025;  // 0.193 and 0.079 m
+    EXPECT_NEAR(r.final_pose.z, expected, 0.005) << "beta " << beta;
+    for (int l = 0; l < kLegs; ++l) {
+      EXPECT_NEAR(d->qpos[plan.layout.knee_qpos[l]], beta, 0.02);
+      EXPECT_NEAR(d->qpos[plan.layout.ankle_qpos[l]], beta, 0.02);
+      EXPECT_GT(r.duty_factor[l], 0.9);
+    }
+  }
+}
+
+TEST_F(EpisodeTest, TheControllerSeesAndCommandsItsOwnAngles) {
+  // a hip output of +0.5 is alpha = +pi/4, the joint's target -pi/4 (the lab's sign), and the
+  // streams record alpha itself
+  EvaluationResult r = run(constant_targets(0.5, 0));
+  ASSERT_TRUE(r.valid()) << r.reason;
+  for (int l = 0; l < kLegs; ++l) {
+    EXPECT_NEAR(d->qpos[plan.layout.hip_qpos[l]], -M_PI / 4, 0.02);
+    EXPECT_NEAR(stream(r, 2 * l, kSamples - 1), M_PI / 4, 0.02);
+    ControllerInputs in;
+    read_controller_inputs(plan, d->qpos, d->qvel, in.data());
+    EXPECT_NEAR(in[2 * l], 0.5, 0.02);
+  }
+}
+
+TEST_F(EpisodeTest, ARobotDroppedOnItsBackEndsThereWithThePapersPitch) {
+  ModelPtr back = load_model_from_string(std::regex_replace(
+      read_text(default_model_path()), std::regex("<body name=\"torso\" pos=\"0 0 0.15\">"),
+      "<body name=\"torso\" pos=\"0 0 0.3\" euler=\"3.14159265 0 0\">"));
+  EpisodePlan back_plan = make_episode_plan(back.get());
+  DataPtr bd = make_data(back.get());
+  EvaluationResult r = run_episode(back.get(), back_plan, bd.get(), Genome(kGenomeSize, 0.0), 0);
+  ASSERT_TRUE(r.valid()) << r.reason;
+  EXPECT_LT(r.final_pose.up_z, -0.99);
+  EXPECT_NEAR(r.final_pose.pitch, -M_PI / 2, 0.05);
+  EXPECT_LT(r.final_pose.z, 0.1);
 }
 
 TEST_F(EpisodeTest, DutyFactorIsNearOneWhenStanding) {
@@ -75,6 +142,7 @@ TEST_F(EpisodeTest, StreamsHavePlausibleValues) {
     EXPECT_GT(stream(r, 14, t), 0.0);
     EXPECT_LT(stream(r, 14, t), 0.5);
     for (int s = 15; s < 18; ++s) EXPECT_LE(std::abs(stream(r, s, t)), M_PI);
+    EXPECT_GT(stream(r, 16, t), 0);  // upright: the paper's pitch near pi/2
   }
   // the last sample is the final pose
   EXPECT_EQ(stream(r, 12, kSamples - 1), r.final_pose.x);

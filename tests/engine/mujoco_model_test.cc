@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -45,8 +46,35 @@ TEST(MujocoModelTest, HexapodLayoutFindsEveryPart) {
   EXPECT_EQ(h.root_qpos, 0);
   for (int l = 0; l < kLegs; ++l) {
     EXPECT_GE(h.foot_geom[l], 0);
-    EXPECT_DOUBLE_EQ(h.hip_range_hi[l], 1.5708);
+    EXPECT_DOUBLE_EQ(h.hip_range_hi[l], 1.570796);
+    // the tibia's box and its foot sphere: the geoms the contact rule looks at
+    ASSERT_EQ(h.tibia_geoms[l].size(), 2u);
+    EXPECT_EQ(h.tibia_geoms[l][1], h.foot_geom[l]);
   }
+  // the lab's joint convention: hip -alpha, knee +beta, ankle +beta
+  EXPECT_EQ(h.joint_sign, (std::array<double, 3>{-1, 1, 1}));
+}
+
+TEST(MujocoModelTest, JointSignsComeFromTheModelAndMustBeOneOrMinusOne) {
+  const std::string xml = read_hexapod_xml();
+  const std::string lab = "name=\"leg_joint_signs\" data=\"-1 1 1\"";
+  ASSERT_NE(xml.find(lab), std::string::npos);
+  auto with = [&](const std::string& data) {
+    std::string x = xml;
+    x.replace(x.find(lab), lab.size(), "name=\"leg_joint_signs\" data=\"" + data + "\"");
+    return load_model_from_string(x);
+  };
+  // the earlier mapping (ankle = -knee in joint space), reachable to measure the change
+  ModelPtr mirrored = with("1 1 -1");
+  EXPECT_EQ(find_hexapod_layout(mirrored.get()).joint_sign, (std::array<double, 3>{1, 1, -1}));
+  ModelPtr bad = with("1 2 1");
+  EXPECT_EQ(testing::error_message<MujocoError>([&] { find_hexapod_layout(bad.get()); }),
+            "numeric 'leg_joint_signs' value 2.000000 is not 1 or -1");
+  ModelPtr short_one = with("1 1");
+  EXPECT_NE(testing::error_message<MujocoError>([&] {
+              find_hexapod_layout(short_one.get());
+            }).find("three values"),
+            std::string::npos);
 }
 
 TEST(MujocoModelTest, HexapodHasTheRobotsMassesAndJoints) {
@@ -57,6 +85,11 @@ TEST(MujocoModelTest, HexapodHasTheRobotsMassesAndJoints) {
   double total = 0;
   for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
   EXPECT_NEAR(total, 2.468, 0.002);
+  // the URDF's inertias (hexapod_v2.urdf): the tibia's with its product ixz
+  const int tibia = mj_name2id(m, mjOBJ_BODY, "tibia_0");
+  EXPECT_NEAR(
+      m->body_inertia[3 * tibia] + m->body_inertia[3 * tibia + 1] + m->body_inertia[3 * tibia + 2],
+      1.668e-04 + 1.605e-04 + 2.741e-05, 1e-12);
   for (int u = 0; u < m->nu; ++u) {
     EXPECT_TRUE(m->actuator_forcelimited[u]);
     EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * u + 1], 4.0);

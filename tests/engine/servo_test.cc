@@ -100,6 +100,7 @@ struct BoundsSeen {
   double speed = 0;    // largest |qdot|
   double torque = 0;   // largest |actuator force|
   long saturated = 0;  // joint-steps at the effort limit
+  long backdriven_steps = 0;
 };
 BoundsSeen drive_at_full_speed(const mjModel* m, int steps) {
   const EpisodePlan plan = make_episode_plan(m);
@@ -118,6 +119,7 @@ BoundsSeen drive_at_full_speed(const mjModel* m, int steps) {
       seen.saturated += std::abs(f) >= 4.0 - 1e-9;
     }
   }
+  seen.backdriven_steps = w.backdriven_steps;
   return seen;
 }
 
@@ -131,12 +133,14 @@ TEST(ServoTest, JointsKeepToTheVelocityAndEffortLimitsUnderLoad) {
 
 TEST(ServoTest, ALoadBeyondTheEffortLimitBackDrivesTheJointsAtExactlyThatEffort) {
   // a 40 kg torso: the legs cannot carry it, every servo that holds it sits at 4 N·m, and the
-  // joints it folds move no faster than their velocity limit
+  // joints it folds are back-driven past their velocity limit: no velocity-limit constraint
+  // holds them, as in the lab's DART 6.9 (servo_step.h)
   ModelPtr heavy = hexapod_with_torso_mass(40);
   BoundsSeen seen = drive_at_full_speed(heavy.get(), 200);
   EXPECT_LE(seen.torque, 4.0);
   EXPECT_GT(seen.saturated, 200);
-  EXPECT_LE(seen.speed, 5.25);
+  EXPECT_GT(seen.speed, 5.25);
+  EXPECT_GT(seen.backdriven_steps, 0);
 }
 
 TEST(ServoTest, FreeJointsReachTheirCommandInOneStep) {
@@ -155,7 +159,7 @@ TEST(ServoTest, FreeJointsReachTheirCommandInOneStep) {
   }
 }
 
-TEST(ServoTest, RandomControllersKeepToTheVelocityAndEffortLimits) {
+TEST(ServoTest, RandomControllersKeepToTheEffortLimitAndReachTheVelocityLimit) {
   const mjModel* m = testing::hexapod_model();
   const EpisodePlan plan = make_episode_plan(m);
   DataPtr d = make_data(m);
@@ -164,8 +168,9 @@ TEST(ServoTest, RandomControllersKeepToTheVelocityAndEffortLimits) {
     ASSERT_TRUE(r.valid()) << r.reason;
     EXPECT_LE(r.max_joint_torque, 4.0);
     EXPECT_GT(r.max_joint_torque, 1.0);
-    EXPECT_LE(r.max_joint_speed, 5.25);
+    // commanded at most 5 rad/s; loads (landing, pushing) can back-drive a joint past that
     EXPECT_GT(r.max_joint_speed, 4.0);
+    EXPECT_LT(r.max_joint_speed, 30.0);
   }
 }
 

@@ -32,7 +32,7 @@ inline ::testing::AssertionResult results_identical(const EvaluationResult& a,
   if (std::memcmp(a.duty_factor.data(), b.duty_factor.data(), sizeof a.duty_factor) != 0 ||
       std::memcmp(a.body_orientation.data(), b.body_orientation.data(),
                   sizeof a.body_orientation) != 0 ||
-      !same_bits(a.mean_contacts, b.mean_contacts) ||
+      !same_bits(a.mean_contacts, b.mean_contacts) || !same_bits(a.airborne, b.airborne) ||
       !same_bits(a.max_joint_speed, b.max_joint_speed) ||
       !same_bits(a.max_joint_torque, b.max_joint_torque))
     return ::testing::AssertionFailure() << "summaries differ";

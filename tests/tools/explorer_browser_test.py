@@ -214,6 +214,7 @@ def make_large_run(source, dest, elites):
         pose, pose0 = arrays["final_pose"], arrays["final_pose_initial"]
         for k, name in enumerate(("x", "y", "z", "roll", "pitch", "yaw")):
             cols[name] = pose[:, k]
+        cols["up_z"] = arrays["up_z"]
         for k, name in ((0, "x_initial"), (1, "y_initial"), (5, "yaw_initial")):
             cols[name] = pose0[:, k]
         for k in range(6):

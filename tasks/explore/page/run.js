@@ -145,7 +145,7 @@
   let X = null;  // window.RUDA_DETAILS once loaded
   function eliteLines(i) {
     return [["elite", i + " (id " + E.id[i] + ")"], [D.task + " score", C.fmt(E.task_score[i])], ["fitness", E.fitness[i] === null ? "none" : C.fmt(E.fitness[i])],
-      ["final pose", X ? POSE.map((k, j) => k + " " + C.fmt(X.final_pose[6 * i + j])).join(", ") : "loading"], ["buffer", E.in_buffer[i] ? "relevant" : "-"]];
+      ["final pose", X ? POSE.map((k, j) => k + " " + C.fmt(X.final_pose[6 * i + j])).join(", ") + ", up_z " + C.fmt(X.up_z[i]) : "loading"], ["buffer", E.in_buffer[i] ? "relevant" : "-"]];
   }
   const tip = $("tooltip");
   canvas.addEventListener("mousemove", ev => {

@@ -102,6 +102,41 @@ TEST(DartBackendTest, StandingHeightAgreesBetweenEnginesWithin5mm) {
   for (int l = 0; l < kLegs; ++l) EXPECT_GT(b.duty_factor[l], 0.9) << "leg " << l;
 }
 
+// the lab's leg on both engines: a constant knee target of +pi/4 (ankle joint target the same)
+// keeps the tibias vertical and stands the torso at 0.081 sin(pi/4) + 0.136 = 0.193 m, every
+// tibia touching by the same contact rule
+TEST(DartBackendTest, BothEnginesStandOnTheLabsLegAndCountItsContactsAlike) {
+  const mjModel* m = hexapod_model();
+  Genome g(kGenomeSize, 0.0);
+  for (int l = 0; l < kLegs; ++l) g[296 + 2 * l + 1] = std::atanh(0.5);
+  const std::vector<Genome> standing = {g};
+  BatchEvaluator mujoco(m, 1);
+  DartEvaluator dart(m, make_dart_model(m, {}), 1);
+  for (const auto& r : {mujoco.evaluate(standing)[0], dart.evaluate(standing)[0]}) {
+    ASSERT_TRUE(r.valid()) << r.reason;
+    EXPECT_NEAR(r.final_pose.z, 0.081 * std::sin(M_PI / 4) + 0.11095 + 0.025, 0.005);
+    EXPECT_GT(r.final_pose.up_z, 0.999);
+    for (int l = 0; l < kLegs; ++l) EXPECT_GT(r.duty_factor[l], 0.9) << "leg " << l;
+  }
+}
+
+// DART 6.9, the lab's, had no velocity-limit constraint: a load beyond the effort limit
+// back-drives a servo past its velocity limit, on DART as on MuJoCo
+TEST(DartBackendTest, ALoadBeyondTheEffortBackDrivesTheJointsPastTheirVelocityLimit) {
+  std::string xml = testing::read_all(default_model_path());
+  const std::string torso = "mass=\"0.6791\"";
+  xml.replace(xml.find(torso), torso.size(), "mass=\"40\"");
+  ModelPtr heavy = load_model_from_string(xml);
+  const std::vector<Genome> neutral = {Genome(kGenomeSize, 0.0)};
+  BatchEvaluator mujoco(heavy.get(), 1);
+  DartEvaluator dart(heavy.get(), make_dart_model(heavy.get(), {}), 1);
+  for (const auto& r : {mujoco.evaluate(neutral)[0], dart.evaluate(neutral)[0]}) {
+    ASSERT_TRUE(r.valid()) << r.reason;
+    EXPECT_LE(r.max_joint_torque, 4.0);
+    EXPECT_GT(r.max_joint_speed, 5.25);
+  }
+}
+
 TEST(DartBackendTest, EpisodesAreDeterministicWhateverTheThreadCount) {
   const mjModel* m = hexapod_model();
   const auto model = make_dart_model(m, {});

@@ -147,7 +147,7 @@ TEST(CompareReportTest, TheTablesHoldTheNumbersGiven) {
   EXPECT_EQ(distributions[1], "0.002,mujoco,3," + format_number(a.mean_x) + "," +
                                   format_number(a.mean_y) + "," + format_number(a.std_x) + "," +
                                   format_number(a.std_y) + "," + format_number(a.mean_distance) +
-                                  "," + format_number(a.mean_duty) + ",3.5,1.5," +
+                                  "," + format_number(a.mean_duty) + ",0,3.5,1.5," +
                                   std::to_string(a.cells[0]) + "," + std::to_string(a.cells[1]) +
                                   "," + std::to_string(a.cells[2]));
   EXPECT_EQ(distributions[2].rfind("0.002,dart,3,", 0), 0u) << distributions[2];

@@ -43,21 +43,22 @@ TEST(HexapodQdMetricsTest, TheFitnessIsTheQdTasksOwnFromTheRecordedFeatures) {
 TEST(HexapodQdMetricsTest, TheOffsetIsTheFitnesssLowerBound) {
   // the worst poses a valid episode can end in: every fitness less the offset is >= 0
   EXPECT_EQ(qd_score_offset(TaskKind::kNavigation), -std::numbers::pi);
-  EXPECT_EQ(qd_score_offset(TaskKind::kHalfRoll), -std::numbers::pi);
+  EXPECT_EQ(qd_score_offset(TaskKind::kHalfRoll), -1.5 * std::numbers::pi);
   EXPECT_EQ(qd_score_offset(TaskKind::kForward), -kMaxHorizontalTravel);
   const EvaluationResult worst[] = {
       result(-kMaxHorizontalTravel, 0, 0, std::numbers::pi / 2, 0),  // backwards, upright up
       result(1, 1e-9, -std::numbers::pi, -std::numbers::pi / 2, 0),
-      result(0.3, 2, std::numbers::pi, std::numbers::pi / 2, 0)};
+      result(0.3, 2, std::numbers::pi, std::numbers::pi / 2, 0),
+      result(0.3, 2, std::numbers::pi, std::numbers::pi, 0)};  // nose straight down
   for (TaskKind task : kTasks) {
     for (const auto& r : worst) {
       const Individual e = individual_from_result(r, {}, {});
       EXPECT_GE(qd_fitness(task, e) - qd_score_offset(task), 0) << task_name(task);
     }
   }
-  // the halfroll's worst is reached: pitch pi/2 is pi away from -pi/2
-  EXPECT_DOUBLE_EQ(qd_fitness(TaskKind::kHalfRoll, individual_from_result(worst[0], {}, {})),
-                   -std::numbers::pi);
+  // the halfroll's worst is reached: the paper's pitch pi (nose down) is 3 pi / 2 from -pi/2
+  EXPECT_DOUBLE_EQ(qd_fitness(TaskKind::kHalfRoll, individual_from_result(worst[3], {}, {})),
+                   -1.5 * std::numbers::pi);
 }
 
 TEST(HexapodQdMetricsTest, AnArchiveGoesIntoBothGridsByItsFeatures) {

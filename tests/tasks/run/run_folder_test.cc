@@ -70,6 +70,7 @@ TEST(RunFolderTest, AFolderWithoutAnArchiveOrWithMismatchedFilesIsRefused) {
        {"final_pose.npy", "final_pose_initial.npy", "duty_factor.npy", "body_orientation.npy"})
     put(six, npy_bytes(std::vector<double>(12, 0.0), {2, 6}));
   put("servo_extremes.npy", npy_bytes(std::vector<double>(4, 0.0), {2, 2}));
+  put("up_z.npy", npy_bytes(std::vector<double>(2, 1.0), {2}));
   put("observations.npy", npy_bytes(std::vector<double>(2 * 4, 0.0), {2, 4}));
   put("ids.npy", npy_bytes(std::vector<std::int64_t>{0, 1}, {2}));
   put("in_buffer.npy", npy_bytes(std::vector<std::uint8_t>{0, 1}, {2}));
