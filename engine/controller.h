@@ -5,12 +5,14 @@
 //   [192, 200)  hidden biases b1 (8)
 //   [200, 296)  output weights W2, row-major (12 x 8): W2[o][h] = g[200 + o * 8 + h]
 //   [296, 308)  output biases b2 (12)
-// Inputs (24): the 12 joint angles in leg order (alpha_0, beta_0, ..., alpha_5, beta_5), each
-// divided by its joint's half range (pi/2, so within [-1, 1]); then their 12 velocities in the same
-// order, divided by their servo's velocity limit (5 rad/s, the actuators' ctrlrange) and clipped
-// to [-1, 1].
+// Inputs (24): the controller's 12 angles in leg order (alpha_0, beta_0, ..., alpha_5, beta_5):
+// the hip's and knee's joint positions times their signs (hexapod.h joint_sign), each divided by
+// its half range (pi/2, so within [-1, 1]); then their 12 velocities in the same order and signs,
+// divided by their servo's velocity limit (5 rad/s, the actuators' ctrlrange) and clipped to
+// [-1, 1].
 // Activations: tanh on the hidden and on the output layer.
-// Outputs (12): targets in the same order, y in (-1, 1) mapped linearly onto the joint's range.
+// Outputs (12): target angles in the same order, y in (-1, 1) mapped linearly onto the angle's
+// range; the joints' targets are hip sign * alpha, knee sign * beta, ankle sign * beta.
 #pragma once
 
 #include <array>

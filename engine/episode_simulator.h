@@ -30,7 +30,8 @@ class EpisodeSimulator {
   virtual double* ctrl() = 0;              // (nu)
   virtual double time() const = 0;         // s
 
-  // after a step: which feet touch the floor; returns the number of contacts
+  // after a step: which legs touch the floor by the contact rule (contact_rule.h), at the state
+  // whose contacts the step solved; returns the engine's number of contacts
   virtual int contacts(std::array<bool, kLegs>& foot_on_floor) const = 0;
   // after a step: the force actuator a exerted during it (N·m; a servo: within its effort)
   virtual double actuator_force(int a) const = 0;

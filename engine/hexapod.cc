@@ -88,8 +88,20 @@ HexapodLayout find_hexapod_layout(const mjModel* m) {
     if (m->geom_bodyid[h.foot_geom[l]] != tibia) {
       throw MujocoError("geom 'foot_" + s + "' is not on body 'tibia_" + s + "'");
     }
+    // the tibia's geoms that can touch the floor, of the shapes the contact rule measures
     for (int g = m->body_geomadr[tibia]; g < m->body_geomadr[tibia] + m->body_geomnum[tibia]; ++g) {
-      if (m->geom_contype[g] || m->geom_conaffinity[g]) h.tibia_geoms[l].push_back(g);
+      const int f = h.floor_geom;
+      if (!(m->geom_contype[g] & m->geom_conaffinity[f]) &&
+          !(m->geom_contype[f] & m->geom_conaffinity[g]))
+        continue;
+      const int type = m->geom_type[g];
+      if (type != mjGEOM_BOX && type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE &&
+          type != mjGEOM_CYLINDER && type != mjGEOM_ELLIPSOID) {
+        throw MujocoError("tibia_" + s + "'s colliding geom " + std::to_string(g) +
+                          " is a mesh, height field or plane: the contact rule measures boxes, "
+                          "spheres, capsules, cylinders and ellipsoids");
+      }
+      h.tibia_geoms[l].push_back(g);
     }
     if (!m->jnt_limited[hip] || !m->jnt_limited[knee]) {
       throw MujocoError("joints 'hip_" + s + "' and 'knee_" + s + "' must have a range");

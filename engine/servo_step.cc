@@ -55,7 +55,7 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
   }
   mj_fwdAcceleration(m, d);
   mj_fwdConstraint(m, d);
-  // no velocity-limit constraint, as the lab's DART 6.9 (servo.h): count the steps in which a
+  // no velocity-limit constraint, as the lab's DART 6.9 (servo_step.h): count the steps in which a
   // load back-drives a joint past its limit
   for (int k = 0; k < kServos; ++k) {
     const double v_end = d->qvel[s.qvel[k]] + h * d->qacc[s.qvel[k]];

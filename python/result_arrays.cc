@@ -2,6 +2,8 @@
 
 #include <pybind11/numpy.h>
 
+#include <limits>
+#include <optional>
 #include <string>
 
 namespace py = pybind11;
@@ -155,9 +157,10 @@ std::vector<EvaluationResult> results_from_mapping(const py::object& results) {
     std::copy(duty.data(i, 0), duty.data(i, 0) + kLegs, r.duty_factor.begin());
     std::copy(orientation.data(i, 0), orientation.data(i, 0) + 6, r.body_orientation.begin());
   }
-  if (has(results, "up_z")) {
-    auto up = field(results, "up_z", n, 0);
-    for (py::ssize_t i = 0; i < n; ++i) out[i].final_pose.up_z = up.data()[i];
+  // up_z: NaN when the mapping has none (0 is a pose: on its side)
+  auto up = has(results, "up_z") ? std::optional(field(results, "up_z", n, 0)) : std::nullopt;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    out[i].final_pose.up_z = up ? up->data()[i] : std::numeric_limits<double>::quiet_NaN();
   }
   if (has(results, "valid")) {
     auto valid =

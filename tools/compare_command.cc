@@ -127,7 +127,7 @@ CommandAction add_compare_command(CLI::App& app) {
                   "timesteps to compare at (s), both engines at each; default the model's")
       ->check(CLI::Range(1e-5, 0.1));
   sub->add_option("--collision", o->compare.collision,
-                  "DART collision detector: ode (default), bullet, fcl, dart")
+                  "DART collision detector: bullet (default), ode, fcl, dart")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
       ->capture_default_str();

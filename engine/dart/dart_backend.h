@@ -49,6 +49,7 @@ struct DartBodyFacts {
 struct DartJointFacts {
   double lower = 0, upper = 0;  // rad
   bool limited = false;
+  double velocity_lower = 0, velocity_upper = 0;  // rad/s: unbounded on a servo (DART 6.9's)
   double damping = 0;
   double axis[3] = {0, 0, 0};  // in the child body's frame
 };

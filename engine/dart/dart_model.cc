@@ -653,6 +653,8 @@ class Model final : public DartModel {
     f.lower = revolute->getPositionLowerLimit(0);
     f.upper = revolute->getPositionUpperLimit(0);
     f.limited = revolute->areLimitsEnforced();
+    f.velocity_lower = revolute->getVelocityLowerLimit(0);
+    f.velocity_upper = revolute->getVelocityUpperLimit(0);
     f.damping = revolute->getDampingCoefficient(0);
     for (int k = 0; k < 3; ++k) f.axis[k] = revolute->getAxis()[k];
     return f;

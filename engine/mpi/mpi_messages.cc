@@ -16,10 +16,11 @@ namespace {
 static_assert(sizeof(EvaluationResult) == 4616, "EvaluationResult changed: update its encoding");
 #endif
 
-// the first 8 bytes of every message: kind and protocol version ("RUDAPI03": setup carries the
-// episode's length, chunks the hold time, results their evaluations' wall time)
+// the first 8 bytes of every message: kind and protocol version ("RUDAPI04": setup carries the
+// episode's length, chunks the hold time, results their evaluations' wall time, poses their
+// up_z and results their airborne share)
 constexpr std::uint64_t magic(char kind) {
-  return 0x3330495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
+  return 0x3430495041445552ull ^ static_cast<std::uint64_t>(static_cast<unsigned char>(kind));
 }
 
 // a message: its magic, then BinaryWriter's layout, built in one string sized up front and moved

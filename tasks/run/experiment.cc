@@ -10,6 +10,7 @@
 
 #include "engine/controller.h"
 #include "engine/dart/dart_evaluator.h"
+#include "engine/hexapod.h"
 #include "engine/mpi/make_evaluator.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/random_genomes.h"
@@ -332,6 +333,10 @@ void Experiment::finish() {
       {"mpi_ranks", mpi_world().size},
       {"ruda_version", RUDA_VERSION},
       {"mujoco_version", mujoco_version()},
+      // what the engine made of the robot: its revision and the leg the model chose
+      {"robot",
+       {{"revision", kRobotRevision},
+        {"leg_joint_signs", find_hexapod_layout(model_.get()).joint_sign}}},
       {"build", build_json()},
       {"qd_metrics", qd_metrics_json(qd_task_.kind,
                                      archive_qd_metrics(qd_task_.kind, loop_->archive().elites()))},

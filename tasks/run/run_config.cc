@@ -246,6 +246,20 @@ void read_config_file(const std::string& path, RunConfig& config) {
   parse_config_text(read_file(path, "config file"), path, config);
 }
 
+int config_file_robot_revision(const std::string& path) {
+  json j;
+  try {
+    j = json::parse(read_file(path, "config file"));
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": malformed JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("robot_revision")) return 1;
+  if (!j["robot_revision"].is_number_integer()) {
+    throw std::invalid_argument(path + ": robot_revision must be an integer");
+  }
+  return j["robot_revision"].get<int>();
+}
+
 void parse_config_text(const std::string& text, const std::string& source, RunConfig& config) {
   json j;
   try {

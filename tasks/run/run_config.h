@@ -100,6 +100,10 @@ struct RunConfig {
 // reads a JSON config file onto `config`; throws std::invalid_argument or std::runtime_error
 void read_config_file(const std::string& path, RunConfig& config);
 
+// the robot revision a run's config.json records: 1 when it has none (written before the key);
+// throws as read_config_file when the file cannot be read or parsed
+int config_file_robot_revision(const std::string& path);
+
 // the same from JSON text; `source` names it in errors
 void parse_config_text(const std::string& text, const std::string& source, RunConfig& config);
 

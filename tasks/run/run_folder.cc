@@ -99,7 +99,7 @@ nlohmann::json write_archive_arrays(const fs::path& folder, const Archive& a,
   put("up_z", npy_bytes(feature(kFeatureUpZ, 1), {n}), {n}, "float64",
       "z of the torso's final up axis: +1 upright, -1 on its back");
   put("duty_factor", npy_bytes(feature(kFeatureDutyFactor, 6), {n, 6}), {n, 6}, "float64",
-      "fraction of steps each foot touches the floor");
+      "fraction of steps each leg's tibia touches the floor (engine/contact_rule.h)");
   put("body_orientation", npy_bytes(feature(kFeatureBodyOrientation, 6), {n, 6}), {n, 6}, "float64",
       "fractions of time roll, pitch, yaw are above +0.005 pi / below -0.005 pi");
   put("servo_extremes", npy_bytes(feature(kFeatureServoExtremes, 2), {n, 2}), {n, 2}, "float64",
@@ -207,7 +207,12 @@ ArchiveRecords read_archive_folder(const std::string& dir) {
                  pose_initial = load("final_pose_initial"), duty = load("duty_factor"),
                  orientation = load("body_orientation"), extremes = load("servo_extremes"),
                  observations = load("observations"), ids = load("ids"),
-                 in_buffer = load("in_buffer"), up_z = load("up_z");
+                 in_buffer = load("in_buffer");
+  if (!fs::exists(folder / "up_z.npy")) {
+    throw std::runtime_error((folder / "up_z.npy").string() +
+                             " is missing: the run predates robot revision 2 (CHANGELOG.md)");
+  }
+  const NpyArray up_z = load("up_z");
   const std::size_t n = genomes.rows();
   using Field = std::tuple<const char*, const NpyArray*, std::size_t>;  // width 0: any
   for (const auto& [name, a, width] :

@@ -3,7 +3,8 @@
 //   config.json      every parameter, resolved
 //   progress.csv     one row per iteration (PROGRESS_COLUMNS)
 //   checkpoint.bin   the latest checkpoint (checkpoint.h)
-//   summary.json     the final figures (scores, sizes, counts, throughput, versions)
+//   summary.json     the final figures (scores, sizes, counts, throughput, versions, the robot
+//                    revision and leg_joint_signs)
 //   archive/         the final archive: one .npy per field, index.json describing them, and
 //                    archive.csv with the scalar columns
 // Every file but progress.csv is written atomically (temporary file, then rename); progress.csv

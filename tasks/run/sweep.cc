@@ -43,9 +43,18 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
         const std::string name = t + "-" + v + "-s" + std::to_string(seed);
         const std::string dir = (out / "runs" / name).string();
         plan.run_dirs.push_back(dir);
-        // a run kept or resumed must be on the engine asked for: a grid is one engine's
+        // a run kept or resumed must be on the engine asked for: a grid is one engine's; and of
+        // this robot revision: a grid is one robot's
         const bool kept = fs::exists(fs::path(dir) / "summary.json") ||
                           fs::exists(fs::path(dir) / "checkpoint.bin");
+        if (kept && fs::exists(fs::path(dir) / "config.json")) {
+          const int revision = config_file_robot_revision((fs::path(dir) / "config.json").string());
+          if (revision != kRobotRevision) {
+            throw std::invalid_argument(
+                dir + " was run on robot revision " + std::to_string(revision) + ", not " +
+                std::to_string(kRobotRevision) + " (CHANGELOG.md): give the sweep another --out");
+          }
+        }
         if (kept && !o.engine.empty() && fs::exists(fs::path(dir) / "config.json")) {
           RunConfig c;
           read_config_file((fs::path(dir) / "config.json").string(), c);

@@ -28,6 +28,27 @@ TEST(ContactRuleTest, ABoxReachesDownToItsLowestCorner) {
   EXPECT_NEAR(lowest_point_height(mjGEOM_BOX, size, pos, tilted, 0), 0.1 - 0.092 * c, 1e-15);
 }
 
+TEST(ContactRuleTest, CapsulesCylindersAndEllipsoidsReachDownAlongTheirTilt) {
+  const double pos[3] = {0, 0, 0.5};
+  const double c = std::sqrt(0.5);
+  // 45 degrees about x: the geom's own z axis has a world z of c
+  const double tilted[9] = {1, 0, 0, 0, c, -c, 0, c, c};
+  // capsule: radius 0.1, half length 0.2: the radius plus the half length's drop
+  const double capsule[3] = {0.1, 0.2, 0};
+  EXPECT_NEAR(lowest_point_height(mjGEOM_CAPSULE, capsule, pos, kIdentity, 0), 0.5 - 0.3, 1e-15);
+  EXPECT_NEAR(lowest_point_height(mjGEOM_CAPSULE, capsule, pos, tilted, 0), 0.5 - 0.1 - 0.2 * c,
+              1e-15);
+  // cylinder: the rim's drop, radius times sin(tilt), plus the half length's
+  EXPECT_NEAR(lowest_point_height(mjGEOM_CYLINDER, capsule, pos, kIdentity, 0), 0.5 - 0.2, 1e-15);
+  EXPECT_NEAR(lowest_point_height(mjGEOM_CYLINDER, capsule, pos, tilted, 0),
+              0.5 - 0.1 * c - 0.2 * c, 1e-15);
+  // ellipsoid: the support in -z, sqrt(sum (a_i R_zi)^2)
+  const double ellipsoid[3] = {0.3, 0.2, 0.1};
+  EXPECT_NEAR(lowest_point_height(mjGEOM_ELLIPSOID, ellipsoid, pos, kIdentity, 0), 0.4, 1e-15);
+  EXPECT_NEAR(lowest_point_height(mjGEOM_ELLIPSOID, ellipsoid, pos, tilted, 0),
+              0.5 - std::sqrt(0.5 * 0.04 + 0.5 * 0.01), 1e-15);
+}
+
 TEST(ContactRuleTest, AGeomTouchesWithinTheToleranceAndNotAbove) {
   const double size[3] = {0.025, 0, 0};
   const double resting[3] = {0, 0, 0.025 - 0.001},

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "engine/controller.h"
+#include "engine/orientation.h"
 #include "engine/random_genomes.h"
 #include "tests/engine/test_models.h"
 
@@ -104,6 +105,9 @@ TEST_F(EpisodeTest, ARobotDroppedOnItsBackEndsThereWithThePapersPitch) {
   EXPECT_LT(r.final_pose.up_z, -0.99);
   EXPECT_NEAR(r.final_pose.pitch, -M_PI / 2, 0.05);
   EXPECT_LT(r.final_pose.z, 0.1);
+  // it rests on the tops of its tibia boxes, feet in the air: a tibia's box counts as the
+  // leg's contact (the lab's rule), not only its foot
+  for (int l = 0; l < kLegs; ++l) EXPECT_GT(r.duty_factor[l], 0.5) << "leg " << l;
 }
 
 TEST_F(EpisodeTest, DutyFactorIsNearOneWhenStanding) {
@@ -151,6 +155,27 @@ TEST_F(EpisodeTest, StreamsHavePlausibleValues) {
   EXPECT_NEAR(r.final_pose_initial.x, r.final_pose.x, 1e-12);
   EXPECT_NEAR(r.final_pose_initial.y, r.final_pose.y, 1e-12);
   for (double f : r.duty_factor) EXPECT_TRUE(f >= 0 && f <= 1);
+}
+
+TEST_F(EpisodeTest, ThePoseInTheStartsFrameHasTheLabsXyzEulerAngles) {
+  // the lab's arrival angle: the third X-Y-Z Euler angle of R_start^-1 R_end (orientation_error)
+  for (int i = 0; i < 4; ++i) {
+    std::vector<double> trace;
+    EvaluationResult r =
+        run_episode(m, plan, d.get(), random_genome(17, i), 0, EpisodeStart::kReset, &trace);
+    ASSERT_TRUE(r.valid()) << r.reason;
+    const double* start = trace.data() + plan.layout.root_qpos + 3;
+    const double* end = trace.data() + trace.size() - m->nq + plan.layout.root_qpos + 3;
+    const auto rel = quat_relative(start, end);
+    const auto xyz = quat_to_euler_xyz(rel.data());
+    EXPECT_EQ(r.final_pose_initial.roll, xyz[0]);
+    EXPECT_EQ(r.final_pose_initial.pitch, xyz[1]);
+    EXPECT_EQ(r.final_pose_initial.yaw, xyz[2]);
+    // and the world pose has the paper's angles
+    const TorsoAngles a = torso_angles(end);
+    EXPECT_EQ(r.final_pose.pitch, a.pitch);
+    EXPECT_EQ(r.final_pose.up_z, a.up_z);
+  }
 }
 
 TEST_F(EpisodeTest, RandomControllersMoveTheRobot) {

@@ -31,6 +31,7 @@ std::vector<ArchiveFile> consistent_archive() {
       {"ids.npy", npy_bytes(std::vector<std::int64_t>{0, 1}, {2})},
       {"in_buffer.npy", npy_bytes(std::vector<std::uint8_t>{0, 1}, {2})},
       {"servo_extremes.npy", npy_bytes(std::vector<double>{4.9, 3.5, 5.0, 4.0}, {2, 2})},
+      {"up_z.npy", npy_bytes(std::vector<double>{1.0, -1.0}, {2})},
   };
   for (const char* six :
        {"final_pose.npy", "final_pose_initial.npy", "duty_factor.npy", "body_orientation.npy"}) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "engine/batch_evaluator.h"
 #include "engine/controller.h"
@@ -54,6 +55,10 @@ TEST(DartBackendTest, MassesInertiasAndJointsAreTheModels) {
     EXPECT_EQ(f.lower, m->jnt_range[2 * j]);
     EXPECT_EQ(f.upper, m->jnt_range[2 * j + 1]);
     EXPECT_EQ(f.damping, m->dof_damping[m->jnt_dofadr[j]]);
+    // no velocity-limit constraint on the servos' joints, as the lab's DART 6.9: the backend
+    // clips the command to ctrlrange itself
+    EXPECT_EQ(f.velocity_lower, -std::numeric_limits<double>::infinity());
+    EXPECT_EQ(f.velocity_upper, std::numeric_limits<double>::infinity());
     for (int k = 0; k < 3; ++k) EXPECT_EQ(f.axis[k], m->jnt_axis[3 * j + k]);
   }
   EXPECT_EQ(dart->timestep(), m->opt.timestep);
@@ -120,6 +125,25 @@ TEST(DartBackendTest, BothEnginesStandOnTheLabsLegAndCountItsContactsAlike) {
   }
 }
 
+// on its back, with neutral control, the robot rests on the tops of its tibia boxes: the rule
+// counts a tibia's box, not only its foot, on both engines
+TEST(DartBackendTest, ARobotOnItsBackRestsOnItsTibiaBoxesOnBothEngines) {
+  std::string xml = testing::read_all(default_model_path());
+  const std::string torso = "<body name=\"torso\" pos=\"0 0 0.15\">";
+  xml.replace(xml.find(torso), torso.size(),
+              "<body name=\"torso\" pos=\"0 0 0.3\" euler=\"3.14159265 0 0\">");
+  ModelPtr back = load_model_from_string(xml);
+  const std::vector<Genome> neutral = {Genome(kGenomeSize, 0.0)};
+  BatchEvaluator mujoco(back.get(), 1);
+  DartEvaluator dart(back.get(), make_dart_model(back.get(), {}), 1);
+  for (const auto& r : {mujoco.evaluate(neutral)[0], dart.evaluate(neutral)[0]}) {
+    ASSERT_TRUE(r.valid()) << r.reason;
+    EXPECT_LT(r.final_pose.up_z, -0.99);
+    EXPECT_NEAR(r.final_pose.pitch, -M_PI / 2, 0.05);
+    for (int l = 0; l < kLegs; ++l) EXPECT_GT(r.duty_factor[l], 0.5) << "leg " << l;
+  }
+}
+
 // DART 6.9, the lab's, had no velocity-limit constraint: a load beyond the effort limit
 // back-drives a servo past its velocity limit, on DART as on MuJoCo
 TEST(DartBackendTest, ALoadBeyondTheEffortBackDrivesTheJointsPastTheirVelocityLimit) {
@@ -135,6 +159,11 @@ TEST(DartBackendTest, ALoadBeyondTheEffortBackDrivesTheJointsPastTheirVelocityLi
     EXPECT_LE(r.max_joint_torque, 4.0);
     EXPECT_GT(r.max_joint_speed, 5.25);
   }
+}
+
+TEST(DartBackendTest, TheDefaultCollisionDetectorIsBulletAsTheLabsAurora) {
+  EXPECT_EQ(DartOptions{}.collision, "bullet");
+  EXPECT_EQ(make_dart_model(hexapod_model(), {})->collision(), "bullet");
 }
 
 TEST(DartBackendTest, EpisodesAreDeterministicWhateverTheThreadCount) {

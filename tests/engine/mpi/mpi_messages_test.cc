@@ -25,8 +25,8 @@ void expect_same(const std::array<double, N>& a, const std::array<double, N>& b)
 }
 
 void expect_same(const Pose& a, const Pose& b) {
-  expect_same(std::array<double, 6>{a.x, a.y, a.z, a.roll, a.pitch, a.yaw},
-              std::array<double, 6>{b.x, b.y, b.z, b.roll, b.pitch, b.yaw});
+  expect_same(std::array<double, 7>{a.x, a.y, a.z, a.roll, a.pitch, a.yaw, a.up_z},
+              std::array<double, 7>{b.x, b.y, b.z, b.roll, b.pitch, b.yaw, b.up_z});
 }
 
 // every field set, to values no default could produce
@@ -42,14 +42,15 @@ EvaluationResult full_result(std::int64_t index, Status status) {
   e.streams[10] = std::numeric_limits<double>::denorm_min();
   std::uint64_t payload = 0x7ff8dead0000beefull;  // a NaN with a payload
   std::memcpy(&e.streams[11], &payload, sizeof payload);
-  e.final_pose = {1.5, -2.25, 0.125, 0.1, -0.2, 3.0};
-  e.final_pose_initial = {-1.5, 2.25, -0.125, -0.1, 0.2, -3.0};
+  e.final_pose = {1.5, -2.25, 0.125, 0.1, -0.2, 3.0, -0.75};
+  e.final_pose_initial = {-1.5, 2.25, -0.125, -0.1, 0.2, -3.0, 0.625};
   for (int l = 0; l < kLegs; ++l) e.duty_factor[l] = 0.1 * (l + 1) + index;
   for (int k = 0; k < 6; ++k) e.body_orientation[k] = 0.01 * (k + 3) - index;
   e.max_joint_speed = 5.0 - 0.125 * index;
   e.max_joint_torque = 4.0 - 0.25 * index;
   e.steps = 600 + index;
   e.mean_contacts = 3.75 + index;
+  e.airborne = 0.375 + 0.125 * index;
   return e;
 }
 
@@ -64,6 +65,7 @@ void expect_same(const EvaluationResult& a, const EvaluationResult& b) {
   expect_same(a.body_orientation, b.body_orientation);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_TRUE(same_bits(a.mean_contacts, b.mean_contacts));
+  EXPECT_TRUE(same_bits(a.airborne, b.airborne));
   EXPECT_TRUE(same_bits(a.max_joint_speed, b.max_joint_speed));
   EXPECT_TRUE(same_bits(a.max_joint_torque, b.max_joint_torque));
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/util/atomic_file.h"
 #include "engine/util/number_format.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
 #include "tasks/run/checkpoint.h"
@@ -278,12 +279,29 @@ TEST(ExperimentTest, ADamagedCheckpointIsRefusedAndAnInterruptedWriteLeavesTheLa
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("checksum mismatch"), std::string::npos);
   }
-  // a checkpoint of another configuration is refused
+  // a checkpoint of another configuration is refused, naming the key
   RunConfig other = c;
   other.seed = 99;
   fs::remove(fs::path(dir) / "summary.json");
-  Experiment e(other, dir);
-  EXPECT_THROW(e.resume(), std::runtime_error);
+  {
+    Experiment e(other, dir);
+    EXPECT_EQ(testing::error_message([&] { e.resume(); }),
+              ckpt.string() + " belongs to another configuration (seed: " + std::to_string(c.seed) +
+                  " in the checkpoint, 99 now)");
+  }
+  // and so is one an earlier build wrote for the earlier robot (no robot_revision)
+  CheckpointData old = decode_checkpoint(good, ckpt.string());
+  nlohmann::json config = nlohmann::json::parse(old.config_json);
+  config.erase("robot_revision");
+  old.config_json = config.dump();
+  write_file_atomically(ckpt.string(), encode_checkpoint(old));
+  {
+    Experiment e(c, dir);
+    EXPECT_EQ(testing::error_message([&] { e.resume(); }),
+              ckpt.string() +
+                  " belongs to another configuration (robot_revision: absent in the checkpoint, 2 "
+                  "now)");
+  }
   fs::remove_all(dir);
 }
 

@@ -119,7 +119,8 @@ TEST(SweepTest, AnEngineIsPassedToNewRunsAndARunOnAnotherIsRefused) {
   EXPECT_EQ(plan.jobs[0].args, expected);
   // a finished MuJoCo run in the folder: a DART grid cannot keep it
   fs::create_directories(plan.run_dirs[0]);
-  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json") << R"({"engine": "mujoco"})";
+  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json")
+      << R"({"engine": "mujoco", "robot_revision": 2})";
   std::ofstream(fs::path(plan.run_dirs[0]) / "summary.json") << "{}";
   try {
     plan_sweep(o, kRuda);
@@ -130,6 +131,15 @@ TEST(SweepTest, AnEngineIsPassedToNewRunsAndARunOnAnotherIsRefused) {
   }
   o.engine = "mujoco";
   EXPECT_TRUE(plan_sweep(o, kRuda).jobs.empty());
+  // a run an earlier build finished (its config has no robot_revision): another robot's
+  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json") << R"({"engine": "mujoco"})";
+  try {
+    plan_sweep(o, kRuda);
+    ADD_FAILURE() << "a run of the earlier robot was kept";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("was run on robot revision 1, not 2"), std::string::npos)
+        << e.what();
+  }
   fs::remove_all(out);
 }
 
