@@ -22,17 +22,25 @@ void remove_quietly(const std::string& path) {
 std::string output_for(const std::string& path) { return process_temporary_for(path); }
 
 std::string gnuplot_quoted(const std::string& text) {
-  // double quotes, so that a line break in text becomes one in the figure
-  std::string q = "\"";
+  std::string q = "'";
   for (char c : text) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c == '\n') {
-      q += "\\n";
-      continue;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\'') {
+      q += "''";
+    } else if (u < 0x20 || u == 0x7f) {
+      // a control character cannot stand in a single-quoted string: close it, join an octal
+      // escape (no user text in double quotes), reopen
+      const char octal[] = {'\\', static_cast<char>('0' + (u >> 6)),
+                            static_cast<char>('0' + ((u >> 3) & 7)),
+                            static_cast<char>('0' + (u & 7)), 0};
+      q += "'.\"";
+      q += octal;
+      q += "\".'";
+    } else {
+      q += c;
     }
-    q += c;
   }
-  return q + "\"";
+  return q + "'";
 }
 
 void run_gnuplot(const std::string& script, const std::string& script_path,

@@ -17,7 +17,10 @@ void run_gnuplot(const std::string& script, const std::string& script_path,
 // the name a script writes `path` to: "set output '<output_for(path)>'"
 std::string output_for(const std::string& path);
 
-// text as a gnuplot string (double-quoted; line breaks kept)
+// text as a gnuplot string expression that is data, never code: single-quoted (gnuplot runs
+// backquoted commands inside double quotes, never inside single ones; a ' is written ''), and
+// each control character (a line break, say) a double-quoted octal escape joined on with '.':
+// 'first line'."\012".'second'. The one place ruda quotes for gnuplot
 std::string gnuplot_quoted(const std::string& text);
 
 }  // namespace ruda

@@ -21,4 +21,11 @@ if ls -A "$out" | grep -q -E 'partial|\.gp|\.tmp-'; then echo "temporary files l
 grep -q '"passes": true' "$out/compare.json"
 if grep -q '"passes": false' "$out/compare.json"; then echo "a reference case failed"; exit 1; fi
 grep -q "MuJoCo/DART" "$out.log"
+# a path is data, never code: a backquoted --out runs no command and gets its plots
+hostile="$out-odd \`touch $out-MARK\` \$(touch $out-MARK)"
+rm -rf "$hostile" "$out-MARK"
+"$ruda" compare --random 2 --seed 3 --threads 2 --out "$hostile" > "$out.hostile.log"
+if [ -e "$out-MARK" ]; then echo "a command in --out ran"; exit 1; fi
+[ "$(head -c 4 "$hostile/final-positions-dt0.005.png" | tail -c 3)" = "PNG" ] || { echo "no plot under a hostile --out"; exit 1; }
+rm -rf "$hostile"
 echo "compare outputs complete"

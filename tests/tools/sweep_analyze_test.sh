@@ -46,6 +46,12 @@ head -1 "$a/data/qd-curves-forward-ruda.csv" | grep -q '^iteration,qd_score_duty
   { echo "qd-curves header"; exit 1; }
 [ "$(wc -l < "$a/data/qd-curves-forward-hc.csv")" -eq 5 ] || { echo "qd-curves rows"; exit 1; }
 if ls -A "$a" | grep -q -E 'partial|\.gp|\.tmp-'; then echo "temporary files left"; exit 1; fi
+# a path is data, never code: an --out holding backquotes, $() and quotes runs no command (gnuplot
+# runs backquotes inside double-quoted strings) and gets every figure under its own name
+hostile="$out/odd \`touch $out/MARK1\` \$(touch $out/MARK2) 'q\" %"
+"$ruda" analyze "$out"/sweep/runs/* --out "$hostile" > "$out/hostile.log"
+if [ -e "$out/MARK1" ] || [ -e "$out/MARK2" ]; then echo "a command in --out ran"; exit 1; fi
+[ "$(ls "$hostile/figures" | wc -l)" -eq ${#figures[@]} ] || { echo "figures under a hostile --out"; exit 1; }
 # a folder that is not a finished run is refused
 if "$ruda" analyze "$out/sweep/logs" 2> "$out/err.log"; then echo "accepted a non-run"; exit 1; fi
 grep -q "is not a run folder" "$out/err.log"

@@ -50,6 +50,27 @@ TEST(GnuplotTest, OutputsAppearUnderTheirNamesAndNothingElseIsLeft) {
   fs::remove_all(dir);
 }
 
+TEST(GnuplotTest, QuotedTextIsDataNeverCode) {
+  // through gnuplot itself: a folder, a title and a data file named with commands, quotes and
+  // line breaks; the figure is written under the hostile name and no command runs
+  const fs::path dir = fresh_folder("gnuplot-hostile");
+  const fs::path marker = dir / "MARK";
+  const std::string hostile =
+      "a`touch " + marker.string() + "`$(touch " + marker.string() + ")'\"\n\r\xe2\x80\xa8%";
+  fs::create_directories(dir / hostile);
+  const std::string png = (dir / hostile / "figure.png").string();
+  const std::string data = (dir / hostile / "data.txt").string();
+  std::ofstream(data) << "1 2\n2 3\n";
+  const std::string script = std::string(kTerminal) + "set output " +
+                             gnuplot_quoted(output_for(png)) + "\nset title " +
+                             gnuplot_quoted(hostile) + "\nplot " + gnuplot_quoted(data) +
+                             " using 1:2 with lines title " + gnuplot_quoted(hostile) + "\n";
+  run_gnuplot(script, (dir / ".figures.gp").string(), {png});
+  EXPECT_TRUE(is_png(png));
+  EXPECT_FALSE(fs::exists(marker));
+  fs::remove_all(dir);
+}
+
 TEST(GnuplotTest, OutputForIsATemporaryNameBesideThePath) {
   const std::string path = "/some/folder/figure.png";
   const std::string t = output_for(path);
@@ -118,19 +139,21 @@ TEST(GnuplotTest, AMissingGnuplotIsNamedWithItsPackage) {
   fs::remove_all(dir);
 }
 
-TEST(GnuplotTest, QuotedEscapesQuotesBackslashesAndLineBreaks) {
-  EXPECT_EQ(gnuplot_quoted("plain"), "\"plain\"");
-  EXPECT_EQ(gnuplot_quoted(""), "\"\"");
-  EXPECT_EQ(gnuplot_quoted("say \"hi\""), "\"say \\\"hi\\\"\"");
-  EXPECT_EQ(gnuplot_quoted("C:\\dir"), "\"C:\\\\dir\"");
-  EXPECT_EQ(gnuplot_quoted("two\nlines"), "\"two\\nlines\"");
-  EXPECT_EQ(gnuplot_quoted("it's"), "\"it's\"");
+TEST(GnuplotTest, QuotedTextIsSingleQuotedWithControlCharactersJoinedAsOctal) {
+  EXPECT_EQ(gnuplot_quoted("plain"), "'plain'");
+  EXPECT_EQ(gnuplot_quoted(""), "''");
+  EXPECT_EQ(gnuplot_quoted("it's"), "'it''s'");
+  EXPECT_EQ(gnuplot_quoted("say \"hi\" C:\\dir"), "'say \"hi\" C:\\dir'");
+  EXPECT_EQ(gnuplot_quoted("two\nlines"), "'two'.\"\\012\".'lines'");
+  EXPECT_EQ(gnuplot_quoted("`x` $(y)"), "'`x` $(y)'");
 }
 
 TEST(GnuplotTest, GnuplotReadsAQuotedStringBackAsTheText) {
   // the real reader: what gnuplot prints of the quoted string is the text itself
   const fs::path dir = fresh_folder("gnuplot-quoted");
-  const std::string text = "a \"quote\", a back\\slash, \\n and \\101 as typed,\nand a second line";
+  const std::string text =
+      "a \"quote\", a 'single', a back\\slash, \\n and \\101 as typed, `echo run` $(echo run),"
+      "\nand a second line\r\t";
   const std::string printed = (dir / "printed.txt").string();
   const std::string script = "set print " + gnuplot_quoted(printed) + "\nprint " +
                              gnuplot_quoted(text) + "\nunset print\n";
