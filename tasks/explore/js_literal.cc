@@ -20,11 +20,16 @@ std::string js_string(const std::string& text) {
       nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string out;
   out.reserve(s.size());
-  for (char c : s) {
-    if (c == '/')
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '/') {
       out += "\\/";
-    else
-      out += c;
+    } else if (s.compare(i, 3, "\xe2\x80\xa8") == 0 || s.compare(i, 3, "\xe2\x80\xa9") == 0) {
+      // U+2028 and U+2029 end a line in JavaScript before ES2019, even inside a string
+      out += s[i + 2] == '\xa8' ? "\\u2028" : "\\u2029";
+      i += 2;
+    } else {
+      out += s[i];
+    }
   }
   return out;
 }

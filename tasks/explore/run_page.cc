@@ -119,7 +119,9 @@ RunPageData run_page_data(const RunRecord& record, const std::vector<std::size_t
                                ? dir.lexically_normal().parent_path().filename().string()
                                : dir.lexically_normal().filename().string();
 
-  std::string js = "// written by ruda explore from " + run_dir + "\nwindow.RUDA_DATA = {\n";
+  // no folder name in the comment: a line break in it would end the comment (the name is data,
+  // run_dir below)
+  std::string js = "// written by ruda explore\nwindow.RUDA_DATA = {\n";
   js += "\"kind\":\"run\",\n\"name\":" + js_string(name) + ",\n";
   js += "\"run_dir\":" + js_string(run_dir) + ",\n";
   js += "\"task\":" + js_string(record.config.task) + ",\n";
@@ -139,8 +141,7 @@ RunPageData run_page_data(const RunRecord& record, const std::vector<std::size_t
   js += "\"in_buffer\":" + js_numbers(buffer) + ",\n\"id\":" + js_numbers(ids) + "},\n";
   js += "\"videos\":" + videos + ",\n\"video_note\":" + js_string(video_note) + "\n};\n";
 
-  std::string details =
-      "// written by ruda explore from " + run_dir + "\nwindow.RUDA_DETAILS = {\n";
+  std::string details = "// written by ruda explore\nwindow.RUDA_DETAILS = {\n";
   details += "\"final_pose\":" + js_numbers(feature_block(a, kFeatureFinalPose, 6)) + ",\n";
   details += "\"up_z\":" + js_numbers(feature_block(a, kFeatureUpZ, 1)) + ",\n";
   details += "\"duty_factor\":" + js_numbers(feature_block(a, kFeatureDutyFactor, 6)) + ",\n";

@@ -166,7 +166,8 @@ SweepPageReport write_sweep_page(const std::string& sweep_dir, const std::string
   }
   report.has_claims = fs::exists(sweep / "claims.json");
 
-  std::string js = "// written by ruda explore from " + sweep_dir + "\nwindow.RUDA_DATA = {\n";
+  // no folder name in the comment: a line break in it would end the comment
+  std::string js = "// written by ruda explore\nwindow.RUDA_DATA = {\n";
   js += "\"kind\":\"sweep\",\n\"name\":" +
         js_string(sweep.lexically_normal().filename().empty()
                       ? sweep.lexically_normal().parent_path().filename().string()

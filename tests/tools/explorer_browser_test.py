@@ -346,6 +346,33 @@ def main():
         browser.open(os.path.join(out, "sweep", links[0]))
         browser.check_errors(links[0])
 
+        # names and reports are data, never code: a sweep folder named with a line break,
+        # U+2028 and script text, its report holding a javascript: link, a way up and a remote
+        # image; its pages load with no error and run nothing
+        hostile = os.path.join(out, "odd\nwindow.RUDA_PWNED=1;//\u2028window.RUDA_PWNED=2;//<!--'\"`")
+        shutil.copytree(sweep, hostile, ignore=shutil.ignore_patterns("explorer", "videos"))
+        with open(os.path.join(hostile, "analysis", "report.md"), "a") as f:
+            f.write("\n[click](javascript:window.RUDA_PWNED=3) [up](../up.html) [spaced]( JavaScript:x)\n\n"
+                    "![remote](http://127.0.0.1:9/remote.png)\n")
+        explore(ruda, hostile, os.path.join(hostile, "page"), 0)
+        page = os.path.join(hostile, "page", "index.html")
+        pages = [page, os.path.join(hostile, "page", links[0])]
+        for p in pages:
+            browser.open(p)
+            browser.check_errors(p)
+            if browser.evaluate("typeof window.RUDA_PWNED") != "undefined":
+                fail("a folder's name ran as script on %r" % p)
+        browser.open(page)
+        hrefs = browser.evaluate("[...document.querySelectorAll('#report a')].map(a => a.getAttribute('href'))")
+        srcs = browser.evaluate("[...document.querySelectorAll('#report img')].map(i => i.getAttribute('src'))")
+        if any(":" in h or ".." in h for h in hrefs) or any(":" in v for v in srcs):
+            fail("sweep page: the report links outside its folder: %s %s" % (hrefs, srcs))
+        if browser.evaluate("typeof window.RUDA_PWNED") != "undefined":
+            fail("the report's link ran")
+        print("hostile names: %d pages loaded, no script ran; report links %d, images %d, all local" %
+              (len(pages), len(hrefs), len(srcs)))
+        shutil.rmtree(hostile, ignore_errors=True)
+
         # the large run: load time
         page = os.path.join(out, "large", "index.html")
         times, readies = [], []

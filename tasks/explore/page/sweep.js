@@ -48,7 +48,15 @@
   }
   if (!tasks.length) $("curves").appendChild(C.el("p", "no curves (run ruda analyze on this folder)", "note"));
 
-  // the analysis report (markdown: headings, tables, figures, paragraphs, code), then its CSVs
+  // the analysis report (markdown: headings, tables, figures, paragraphs, code), then its CSVs.
+  // A link or an image must be a relative path to a file of this page's own folder: no scheme
+  // (javascript:, http:), no absolute path, no way up, no control character; others are text
+  function localPath(href) {
+    const h = href.trim();
+    if (/^[a-zA-Z][a-zA-Z0-9+.-]*:/.test(h) || /^[\/\\]/.test(h) || /[\u0000-\u001f\u007f]/.test(h)) return null;
+    if (h.split(/[\/\\]/).some(s => s === "..")) return null;
+    return h;
+  }
   function inline(text, parent) {
     // **bold**, `code`, [text](link); everything else as text
     const re = /\*\*([^*]+)\*\*|`([^`]+)`|\[([^\]]+)\]\(([^)]+)\)/g;
@@ -57,7 +65,8 @@
       parent.appendChild(document.createTextNode(text.slice(at, m.index)));
       if (m[1] !== undefined) parent.appendChild(C.el("b", m[1]));
       else if (m[2] !== undefined) parent.appendChild(C.el("code", m[2]));
-      else { const a = C.el("a", m[3]); a.href = m[4]; parent.appendChild(a); }
+      else if (localPath(m[4]) !== null) { const a = C.el("a", m[3]); a.href = localPath(m[4]); parent.appendChild(a); }
+      else parent.appendChild(document.createTextNode(m[3] + " (" + m[4] + ")"));
       at = re.lastIndex;
     }
     parent.appendChild(document.createTextNode(text.slice(at)));
@@ -77,9 +86,13 @@
         into.appendChild(inline(m[2], C.el("h" + Math.min(6, m[1].length + 1))));
         k++;
       } else if ((m = /^!\[([^\]]*)\]\(([^)]+)\)\s*$/.exec(line))) {
-        const img = document.createElement("img");
-        img.alt = m[1]; img.src = m[2]; img.loading = "lazy";
-        into.appendChild(img);
+        if (localPath(m[2]) !== null) {
+          const img = document.createElement("img");
+          img.alt = m[1]; img.src = localPath(m[2]); img.loading = "lazy";
+          into.appendChild(img);
+        } else {
+          into.appendChild(C.el("p", "[image not shown: " + m[2] + "]", "note"));
+        }
         k++;
       } else if (line.startsWith("|")) {
         const rows = [];
