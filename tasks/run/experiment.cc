@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -44,6 +45,44 @@ nlohmann::json build_json() {
           {"compiler", b.compiler}, {"build_type", b.build_type},
           {"mpi", b.mpi},           {"render", b.render},
           {"dart", b.dart}};
+}
+
+// what resume keeps of progress.csv, its first `bytes`, checked before anything is cut: whole
+// lines (LF, no CR) of the header's width, one per iteration the checkpoint has done; throws a
+// one-line reason otherwise
+void check_kept_progress(const fs::path& progress, std::uintmax_t bytes, int iterations) {
+  const std::string name = progress.string();
+  std::ifstream in(progress, std::ios::binary);
+  std::string kept(bytes, '\0');
+  if (!in.read(kept.data(), static_cast<std::streamsize>(bytes))) {
+    throw std::runtime_error(name + " is shorter than its checkpoint says");
+  }
+  if (kept.empty() || kept.back() != '\n') {
+    throw std::runtime_error(name + " does not end a line at byte " + std::to_string(bytes) +
+                             ", where its checkpoint says: not resumed, nothing changed");
+  }
+  if (kept.find('\r') != std::string::npos) {
+    throw std::runtime_error(name + " has CR line ends (edited elsewhere?): not resumed, " +
+                             "nothing changed");
+  }
+  std::size_t fields = 0, line = 0, rows = 0;
+  for (std::size_t at = 0; at < kept.size(); ++line) {
+    const std::size_t end = kept.find('\n', at);
+    const std::size_t n = std::count(kept.begin() + at, kept.begin() + end, ',') + 1;
+    if (line == 0) fields = n;
+    if (n != fields) {
+      throw std::runtime_error(name + " line " + std::to_string(line + 1) + " has " +
+                               std::to_string(n) + " fields, its header " + std::to_string(fields) +
+                               ": not resumed, nothing changed");
+    }
+    rows += line > 0;
+    at = end + 1;
+  }
+  if (rows != static_cast<std::size_t>(iterations)) {
+    throw std::runtime_error(name + " holds " + std::to_string(rows) +
+                             " iterations before its checkpoint's byte, the checkpoint " +
+                             std::to_string(iterations) + ": not resumed, nothing changed");
+  }
 }
 
 nlohmann::json number_or_null(double x) {
@@ -211,10 +250,11 @@ void Experiment::resume() {
   wall_before_ = d.wall_s;
   evaluation_s_ = d.evaluation_s;
 
-  // progress.csv back to what the checkpoint had seen
+  // progress.csv back to what the checkpoint had seen, once what it keeps is checked
   if (!fs::exists(progress) || fs::file_size(progress) < d.progress_bytes) {
     throw std::runtime_error(progress.string() + " is shorter than its checkpoint says");
   }
+  check_kept_progress(progress, d.progress_bytes, loop_->next_iteration());
   fs::resize_file(progress, d.progress_bytes);
   // a run begun by a ruda without the QD metrics' columns goes on without them
   std::ifstream in(progress);

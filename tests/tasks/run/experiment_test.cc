@@ -142,6 +142,52 @@ TEST(ExperimentTest, ProgressAndSummaryCarryTheStandardQdMetricsOfTheArchive) {
   }
 }
 
+TEST(ExperimentTest, ResumeRefusesAProgressFileItWouldCutIntoMergedRowsAndChangesNothing) {
+  const RunConfig c = small_config("halfroll", "hc");
+  const std::string dir = fresh_folder("bad-progress");
+  {
+    std::atomic<bool> stop{false};
+    Experiment e(c, dir);
+    e.start();
+    EXPECT_FALSE(e.run([&](const RunProgress& p) { stop = p.stats->iteration == 3; }, &stop));
+  }
+  const fs::path progress = fs::path(dir) / "progress.csv";
+  const fs::path ckpt = fs::path(dir) / "checkpoint.bin";
+  const std::string good = read_all(progress), checkpoint = read_all(ckpt);
+  // each damage, written with the checkpoint's length made to match it (as an edit would not)
+  auto refused = [&](const std::string& damaged, std::size_t bytes, const std::string& reason) {
+    std::ofstream(progress, std::ios::binary) << damaged;
+    CheckpointData d = decode_checkpoint(checkpoint, ckpt.string());
+    d.progress_bytes = bytes;
+    write_file_atomically(ckpt.string(), encode_checkpoint(d));
+    Experiment e(c, dir);
+    const std::string message = testing::error_message([&] { e.resume(); });
+    EXPECT_NE(message.find(reason), std::string::npos) << message;
+    EXPECT_EQ(read_all(progress), damaged);  // nothing cut
+  };
+  // CRLF line ends (a spreadsheet's save)
+  std::string crlf;
+  for (char ch : good) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  refused(crlf, crlf.size(), "CR line ends");
+  // a cut that falls inside a line
+  refused(good + "garbage", good.size() - 3, "does not end a line at byte");
+  // a row with an extra column
+  std::string wide = good;
+  wide.insert(wide.find('\n', wide.find('\n') + 1), ",1");
+  refused(wide, wide.size(), "line 2 has");
+  // a row too many before the checkpoint's byte
+  const std::string last_row = good.substr(good.rfind('\n', good.size() - 2) + 1);
+  refused(good + last_row, good.size() + last_row.size(),
+          "iterations before its checkpoint's byte");
+  // the good file resumes
+  std::ofstream(progress, std::ios::binary) << good;
+  write_file_atomically(ckpt.string(), checkpoint);
+  Experiment e(c, dir);
+  e.resume();
+  ASSERT_TRUE(e.run());
+  fs::remove_all(dir);
+}
+
 TEST(ExperimentTest, ARunBegunWithoutTheQdColumnsResumesWithout) {
   // a folder an older ruda wrote (its header lacks the columns) keeps its shape on resume
   const RunConfig c = small_config("halfroll", "hc");
