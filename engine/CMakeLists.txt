@@ -11,6 +11,7 @@ add_library(ruda_engine STATIC
   evaluation.cc
   genome_file.cc
   hexapod.cc
+  json_text.cc
   mujoco_model.cc
   orientation.cc
   random_genomes.cc

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/controller.h"
+#include "engine/json_text.h"
 #include "engine/util/file_read.h"
 
 namespace ruda {
@@ -44,9 +45,9 @@ std::vector<Genome> to_genomes(const json& j, const std::string& where) {
 std::vector<Genome> parse_genomes(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(source + ": malformed JSON (" + e.what() + ")");
+    j = parse_json_unique_keys(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(source + ": " + e.what());
   }
   if (j.is_array()) {
     if (!j.empty() && j[0].is_array()) return to_genomes(j, source);

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "engine/json_text.h"
 #include "engine/util/quantiles.h"
 #include "tasks/analysis/statistics.h"
 #include "tasks/hexapod/qd_tasks.h"
@@ -129,9 +130,9 @@ const char* claim_status_name(ClaimStatus s) {
 std::vector<Claim> parse_claims(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(source + ": malformed JSON (" + e.what() + ")");
+    j = parse_json_unique_keys(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
   }
   if (!j.is_object() || !j.contains("claims") || !j["claims"].is_array()) {
     throw std::invalid_argument(source + ": expected an object with a 'claims' list");

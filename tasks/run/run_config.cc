@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/controller.h"
+#include "engine/json_text.h"
 #include "engine/util/file_read.h"
 
 namespace ruda {
@@ -249,9 +250,9 @@ void read_config_file(const std::string& path, RunConfig& config) {
 int config_file_robot_revision(const std::string& path) {
   json j;
   try {
-    j = json::parse(read_file(path, "config file"));
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(path + ": malformed JSON (" + e.what() + ")");
+    j = parse_json_unique_keys(read_file(path, "config file"));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
   }
   if (!j.is_object() || !j.contains("robot_revision")) return 1;
   if (!j["robot_revision"].is_number_integer()) {
@@ -263,9 +264,9 @@ int config_file_robot_revision(const std::string& path) {
 void parse_config_text(const std::string& text, const std::string& source, RunConfig& config) {
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(source + ": malformed JSON (" + e.what() + ")");
+    j = parse_json_unique_keys(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
   }
   config.apply_json(j, source);
 }

@@ -44,6 +44,8 @@ TEST(GenomeFileTest, ReadsEveryAcceptedShape) {
 TEST(GenomeFileTest, RejectsBadInputWithAClearMessage) {
   expect_error(numbers(307), "g.json: genome has 307 values, expected 308");
   expect_error("[1, 2,", "g.json: malformed JSON");
+  expect_error(cat({"{\"genome\": ", numbers(308), ", \"genome\": ", numbers(308), "}"}),
+               "g.json: key 'genome' appears twice in one object");
   expect_error(cat({"{\"genome\": ", numbers(308), ", \"colour\": 1}"}), "unknown key 'colour'");
   expect_error("{\"genome\": \"abc\"}", "a genome must be an array of numbers");
   expect_error("[\"a\",1]", "value 0 is not a number");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/engine/util/test_files.h"
+
 namespace ruda {
 namespace {
 
@@ -72,6 +74,18 @@ TEST(RunConfigTest, ErrorsNameTheKey) {
       error_of(R"({"variant": "map-elites"})").find("'variant': unknown variant 'map-elites'"),
       std::string::npos);
   EXPECT_EQ(error_of(R"([1, 2])"), "c.json: expected a JSON object");
+}
+
+TEST(RunConfigTest, AKeyGivenTwiceIsRefusedNamingIt) {
+  // nlohmann's parser alone keeps the last: the larger batch would run
+  RunConfig c;
+  EXPECT_EQ(testing::error_message([&] {
+              parse_config_text(R"({"batch_size": 8, "batch_size": 1000000})", "c.json", c);
+            }),
+            "c.json: key 'batch_size' appears twice in one object");
+  EXPECT_EQ(c.batch_size, RunConfig{}.batch_size);
+  EXPECT_NO_THROW(parse_config_text(R"({"batch_size": 8, "iterations": 3})", "c.json", c));
+  EXPECT_EQ(c.batch_size, 8);
 }
 
 TEST(RunConfigTest, EngineIsMujocoOrDart) {
