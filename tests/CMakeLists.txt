@@ -137,6 +137,12 @@ ruda_cli_test(cli.eval_missing_genome_file 1 "ruda: error: cannot read genome fi
               ${RUDA_BIN} eval --genome /no/such/genome.json)
 ruda_cli_test(cli.eval_needs_a_source 2 "ruda: error: eval: give --genome FILE or --random N"
               ${RUDA_BIN} eval)
+# a seed out of range is refused on the command line as in a config (CLI11 alone read -1 and
+# 2^64 both as 2^64 - 1)
+ruda_cli_test(cli.eval_negative_seed 2 "ruda: error: --seed: a seed is an integer in .0, 18446744073709551615., got '-1'"
+              ${RUDA_BIN} eval --random 1 --seed -1)
+ruda_cli_test(cli.run_seed_past_64_bits 2 "ruda: error: --seed: a seed is an integer in .0, 18446744073709551615., got '18446744073709551616'"
+              ${RUDA_BIN} run --task forward --variant hc --iterations 1 --seed 18446744073709551616)
 ruda_cli_test(cli.eval_random_runs 0 "\"valid\": 3"
               ${RUDA_BIN} eval --random 3 --threads 2 --summary)
 ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\""

@@ -72,7 +72,10 @@ CommandAction add_sweep_command(CLI::App& app) {
       "sweep", "a grid of runs (tasks x variants x seeds), resumable, then ruda analyze on it");
   sub->add_option("--tasks", o->tasks, "tasks")->delimiter(',')->capture_default_str();
   sub->add_option("--variants", o->variants, "variants")->delimiter(',')->capture_default_str();
-  sub->add_option("--seeds", o->seeds, "seeds")->delimiter(',')->capture_default_str();
+  sub->add_option("--seeds", o->seeds, "seeds")
+      ->check(seed_check())
+      ->delimiter(',')
+      ->capture_default_str();
   sub->add_option("--iterations", o->iterations, "iterations per run")->capture_default_str();
   sub->add_option("--jobs", o->jobs,
                   "runs at a time (threads are shared among them); under MPI runs go one at a "

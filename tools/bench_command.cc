@@ -335,7 +335,9 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_option("--seconds", o->seconds, "approximate duration of the throughput measurement")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
-  sub->add_option("--seed", o->seed, "seed of the random controllers")->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of the random controllers")
+      ->check(seed_check())
+      ->capture_default_str();
   sub->add_flag("--testspeed", o->testspeed,
                 "also run mujoco-testspeed (libmujoco-samples) on the model in every round");
   sub->add_flag("--qd", o->qd,

@@ -1,4 +1,7 @@
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
@@ -16,6 +19,20 @@ void add_threads_option(CLI::App* sub, int& threads) {
   sub->add_option("--threads", threads, "simulation threads (0: one per core)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+}
+
+CLI::Validator seed_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [at, error] = std::from_chars(text.data(), end, value);
+        if (text.empty() || error != std::errc() || at != end) {
+          return "a seed is an integer in [0, 18446744073709551615], got '" + text + "'";
+        }
+        return "";
+      },
+      "SEED");
 }
 
 }  // namespace ruda

@@ -29,6 +29,10 @@ void add_model_option(CLI::App* sub, std::string& path);
 // --threads T, 0 meaning every core
 void add_threads_option(CLI::App* sub, int& threads);
 
+// a seed's check: a decimal integer in [0, 2^64 - 1], as a config's "seed" (CLI11 alone reads
+// -1 and 2^64 both as 2^64 - 1)
+CLI::Validator seed_check();
+
 // --mpi-timeout S: how long a silent MPI worker holding genomes is waited for (mpi_session.h)
 void add_mpi_timeout_option(CLI::App* sub);
 

@@ -130,6 +130,7 @@ CommandAction add_compare_command(CLI::App& app) {
                   "DART collision detector: bullet (default), ode, fcl, dart")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
+      ->check(seed_check())
       ->capture_default_str();
   sub->add_option("--video", o->videos,
                   "side-by-side clips (MuJoCo left, DART right) of the first K controllers, in "

@@ -116,7 +116,9 @@ CommandAction add_eval_command(CLI::App& app) {
                      ->check(CLI::Range(1, 100000000));
   file->excludes(random);
   random->excludes(file);
-  sub->add_option("--seed", o->seed, "seed of the random genomes")->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of the random genomes")
+      ->check(seed_check())
+      ->capture_default_str();
   add_threads_option(sub, o->threads);
   add_model_option(sub, o->model);
   sub->add_flag("--summary", o->summary, "print only the summary, not every result");

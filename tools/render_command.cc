@@ -103,7 +103,9 @@ CommandAction add_render_command(CLI::App& app) {
                       ->capture_default_str();
   sub->add_flag("--montage", o->settings.montage, "one video with the behaviours in turn");
   sub->add_flag("--no-trace", o->no_trace, "do not draw the torso's path on the floor");
-  sub->add_option("--seed", o->seed, "seed of --select random:K")->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of --select random:K")
+      ->check(seed_check())
+      ->capture_default_str();
   add_threads_option(sub, o->settings.threads);
   add_model_option(sub, o->model);
   o->model_opt = sub->get_option("--model");

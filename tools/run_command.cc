@@ -197,7 +197,8 @@ CommandAction add_run_command(CLI::App& app) {
           ->check(CLI::IsMember({"ruda", "aurora", "rmes", "mes", "hc"}));
   o->iterations_opt = sub->add_option("--iterations", o->iterations, "iterations (default 15000)")
                           ->check(CLI::Range(1, 1000000000));
-  o->seed_opt = sub->add_option("--seed", o->seed, "the run's seed (default 0)");
+  o->seed_opt =
+      sub->add_option("--seed", o->seed, "the run's seed (default 0)")->check(seed_check());
   o->threads_opt = sub->add_option("--threads", o->threads, "simulation threads (0: one per core)")
                        ->check(CLI::Range(0, 1024));
   o->model_opt = sub->add_option("--model", o->model, "MJCF model (default models/hexapod.xml)");

@@ -37,16 +37,33 @@ std::map<std::string, std::vector<std::string>> variants_by_task(const RunGroups
   return variants_of;
 }
 
+// throws when two of dirs name one folder (a run counted twice would weigh twice in every test)
+void refuse_repeated_folders(const std::vector<std::string>& dirs) {
+  std::map<fs::path, std::string> seen;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    fs::path key = fs::weakly_canonical(fs::path(d), ec);
+    if (ec) key = fs::path(d).lexically_normal();
+    const auto [at, fresh] = seen.emplace(key, d);
+    if (!fresh) {
+      throw std::runtime_error("run folder " + d + " is given twice (also as " + at->second +
+                               "): each run once");
+    }
+  }
+}
+
 }  // namespace
 
 AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::string& out) {
   if (dirs.empty()) throw std::invalid_argument("no run folders to analyse");
+  refuse_repeated_folders(dirs);
   return analyze_records(read_run_records(dirs), out);
 }
 
 AnalysisSummary analyze_finished_runs(const std::vector<std::string>& dirs,
                                       const std::string& out) {
   if (dirs.empty()) throw std::invalid_argument("no run folders to analyse");
+  refuse_repeated_folders(dirs);
   std::vector<std::string> finished, missing;
   for (const auto& d : dirs) {
     const fs::path dir(d);

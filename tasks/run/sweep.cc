@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -12,6 +13,25 @@ namespace ruda {
 namespace {
 
 namespace fs = std::filesystem;
+
+}  // namespace
+
+namespace {
+
+// throws when a list names one value twice
+template <typename T>
+void refuse_repeats(const std::vector<T>& values, const char* what) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (values[i] == values[j]) {
+        std::ostringstream v;
+        v << values[i];
+        throw std::invalid_argument(std::string(what) + " " + v.str() +
+                                    " is given twice: each run once");
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -27,6 +47,10 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
     throw std::invalid_argument("--iterations and --jobs must be at least 1");
   }
   if (o.threads < 0) throw std::invalid_argument("threads per run must be at least 1");
+  // a run named twice would be planned twice into one folder
+  refuse_repeats(o.tasks, "task");
+  refuse_repeats(o.variants, "variant");
+  refuse_repeats(o.seeds, "seed");
   SweepPlan plan;
   const fs::path out = o.out.empty() ? fs::path("results/sweep") : fs::path(o.out);
   plan.folder = out.string();

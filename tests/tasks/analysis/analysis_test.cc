@@ -326,6 +326,11 @@ TEST_F(AnalysisTest, AFolderThatIsNotAFinishedRunIsNamed) {
             bad.string() + " is not a run folder (no config.json)");
   EXPECT_EQ(error_of({unfinished.string(), (*runs_)[1]}, o),
             unfinished.string() + " has not finished (no summary.json)");
+  // one run given twice, even by another spelling of its path, would count twice
+  const std::string again =
+      (fs::path((*runs_)[0]) / ".." / fs::path((*runs_)[0]).filename()).string();
+  EXPECT_EQ(error_of({(*runs_)[0], again}, o),
+            "run folder " + again + " is given twice (also as " + (*runs_)[0] + "): each run once");
   // every run is read before anything is written
   EXPECT_FALSE(fs::exists(o));
   EXPECT_THROW(analyze_runs({}, o.string()), std::invalid_argument);

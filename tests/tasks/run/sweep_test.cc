@@ -197,6 +197,13 @@ TEST(SweepTest, BadOptionsAreRefusedBeforeAnythingIsCreated) {
   o = small_grid(out);
   o.iterations = 0;
   refused(o, "--iterations and --jobs must be at least 1");
+  // a run named twice would be planned twice into one folder
+  o = small_grid(out);
+  o.seeds = {1, 2, 1};
+  refused(o, "seed 1 is given twice");
+  o = small_grid(out);
+  o.variants = {"hc", "hc"};
+  refused(o, "variant hc is given twice");
   o = small_grid(out);
   o.jobs = 0;
   refused(o, "--iterations and --jobs must be at least 1");
