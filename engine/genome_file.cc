@@ -68,7 +68,7 @@ std::vector<Genome> parse_genomes(const std::string& text, const std::string& so
 }
 
 std::vector<Genome> read_genome_file(const std::string& path) {
-  return parse_genomes(read_file(path, "genome file"), path);
+  return parse_genomes(read_file(path, "genome file", kMaxTextFileBytes), path);
 }
 
 }  // namespace ruda

@@ -137,6 +137,13 @@ ruda_cli_test(cli.eval_missing_genome_file 1 "ruda: error: cannot read genome fi
               ${RUDA_BIN} eval --genome /no/such/genome.json)
 ruda_cli_test(cli.eval_needs_a_source 2 "ruda: error: eval: give --genome FILE or --random N"
               ${RUDA_BIN} eval)
+# a batch that cannot fit memory is refused before any work; a device as an input file too
+ruda_cli_test(cli.eval_random_too_large 1 "ruda: error: --random 100000000 needs about .* GB, more than half of this machine's"
+              ${RUDA_BIN} eval --random 100000000)
+ruda_cli_test(cli.eval_genome_from_dev_zero 1 "ruda: error: cannot read genome file /dev/zero: not a regular file"
+              ${RUDA_BIN} eval --genome /dev/zero)
+ruda_cli_test(cli.run_config_from_dev_zero 1 "ruda: error: cannot read config file /dev/zero: not a regular file"
+              ${RUDA_BIN} run --task forward --variant hc --config /dev/zero --out ${CMAKE_CURRENT_BINARY_DIR}/dev-zero-run)
 # a seed out of range is refused on the command line as in a config (CLI11 alone read -1 and
 # 2^64 both as 2^64 - 1)
 ruda_cli_test(cli.eval_negative_seed 2 "ruda: error: --seed: a seed is an integer in .0, 18446744073709551615., got '-1'"

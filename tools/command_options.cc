@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -5,6 +7,7 @@
 
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
+#include "engine/util/number_format.h"
 #include "tools/commands.h"
 
 namespace ruda {
@@ -33,6 +36,18 @@ CLI::Validator seed_check() {
         return "";
       },
       "SEED");
+}
+
+void check_batch_fits(long long n, std::size_t bytes_each, const std::string& option) {
+  const double need = static_cast<double>(n) * static_cast<double>(bytes_each);
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (memory > 0 && need > memory / 2) {
+    throw std::invalid_argument(option + " " + std::to_string(n) + " needs about " +
+                                format_number(need / 1e9, 3) + " GB, more than half of this " +
+                                "machine's " + format_number(memory / 1e9, 3) +
+                                " GB: split it into smaller batches");
+  }
 }
 
 }  // namespace ruda

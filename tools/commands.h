@@ -33,6 +33,10 @@ void add_threads_option(CLI::App* sub, int& threads);
 // -1 and 2^64 both as 2^64 - 1)
 CLI::Validator seed_check();
 
+// refuses, before any work, a batch of n items of bytes_each that would take more than half this
+// machine's memory (std::invalid_argument naming the option, the need and the memory)
+void check_batch_fits(long long n, std::size_t bytes_each, const std::string& option);
+
 // --mpi-timeout S: how long a silent MPI worker holding genomes is waited for (mpi_session.h)
 void add_mpi_timeout_option(CLI::App* sub);
 

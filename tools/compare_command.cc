@@ -1,8 +1,11 @@
 // ruda compare: the same controllers on MuJoCo and on DART, and a report of how they differ.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "engine/controller.h"
+#include "engine/evaluation.h"
 #include "engine/genome_file.h"
 #include "engine/mujoco_model.h"
 #include "engine/random_genomes.h"
@@ -37,6 +40,11 @@ int run_compare(CompareCommandOptions& o) {
     throw std::invalid_argument("--model is not for --run: a run is compared on its own model");
   }
   if (o.random < 1) throw std::invalid_argument("--random must be at least 1");
+  // a genome and a result on each engine, at each timestep
+  check_batch_fits(o.random,
+                   (2 * sizeof(EvaluationResult) + kGenomeSize * sizeof(double)) *
+                       std::max<std::size_t>(1, o.compare.timesteps.size()),
+                   "--random");
   if (o.videos < 0) throw std::invalid_argument("--video must not be negative");
   if (std::string why; o.videos > 0 && !render_available(&why)) {
     throw std::runtime_error("--video: " + why);

@@ -9,6 +9,7 @@
 
 #include "engine/batch_evaluator.h"
 #include "engine/controller.h"
+#include "engine/evaluation.h"
 #include "engine/genome_file.h"
 #include "engine/random_genomes.h"
 #include "engine/result_json.h"
@@ -40,6 +41,10 @@ int run_eval(const EvalOptions& o) {
       throw std::runtime_error("cannot write " + o.out + ": " + dir.string() +
                                " is not a writable folder");
     }
+  }
+  // a genome and its result for each: refused before anything is allocated when they cannot fit
+  if (o.genome_file.empty()) {
+    check_batch_fits(o.random, sizeof(EvaluationResult) + kGenomeSize * sizeof(double), "--random");
   }
   std::vector<Genome> genomes =
       o.genome_file.empty() ? random_genomes(o.seed, o.random) : read_genome_file(o.genome_file);

@@ -71,8 +71,9 @@ int reproduce(ReproduceOptions o) {
   if (o.sweep.out.empty()) o.sweep.out = "results/reproduction";
   // the claims first: a mistake in them is found before hours of runs
   const std::vector<Claim> claims =
-      o.claims.empty() ? paper_claims()
-                       : parse_claims(read_file(o.claims, "claims file"), o.claims);
+      o.claims.empty()
+          ? paper_claims()
+          : parse_claims(read_file(o.claims, "claims file", kMaxTextFileBytes), o.claims);
   if (o.slurm.slurm) {
     // the analysis job: the claims when the whole grid has finished, else the analysis with
     // the runs missing listed

@@ -69,7 +69,7 @@ void refuse_while_jobs_remain(const fs::path& folder) {
   const fs::path file = submitted_file(folder);
   const std::string squeue = find_on_path("squeue");
   if (!fs::exists(file) || squeue.empty()) return;
-  std::istringstream lines(read_file(file.string(), "job ids"));
+  std::istringstream lines(read_file(file.string(), "job ids", kMaxTextFileBytes));
   std::string role, id, ids;
   while (lines >> role >> id) {
     if (!ids.empty()) ids += ',';

@@ -251,7 +251,7 @@ void Experiment::resume() {
   evaluation_s_ = d.evaluation_s;
 
   // progress.csv back to what the checkpoint had seen, once what it keeps is checked
-  if (!fs::exists(progress) || fs::file_size(progress) < d.progress_bytes) {
+  if (!fs::is_regular_file(progress) || fs::file_size(progress) < d.progress_bytes) {
     throw std::runtime_error(progress.string() + " is shorter than its checkpoint says");
   }
   check_kept_progress(progress, d.progress_bytes, loop_->next_iteration());

@@ -244,13 +244,13 @@ LoopConfig RunConfig::loop_config() const {
 }
 
 void read_config_file(const std::string& path, RunConfig& config) {
-  parse_config_text(read_file(path, "config file"), path, config);
+  parse_config_text(read_file(path, "config file", kMaxTextFileBytes), path, config);
 }
 
 int config_file_robot_revision(const std::string& path) {
   json j;
   try {
-    j = parse_json_unique_keys(read_file(path, "config file"));
+    j = parse_json_unique_keys(read_file(path, "config file", kMaxTextFileBytes));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + ": " + e.what());
   }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "engine/util/file_read.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
 
@@ -33,11 +34,13 @@ RunRecord read_run_record(const std::string& dir) {
     throw std::runtime_error(dir + " is not a run folder (no config.json)");
   read_config_file((folder / "config.json").string(), r.config);
   const fs::path summary_path = folder / "summary.json";
-  std::ifstream summary(summary_path);
-  if (!summary) throw std::runtime_error(dir + " has not finished (no summary.json)");
+  if (!fs::exists(summary_path)) {
+    throw std::runtime_error(dir + " has not finished (no summary.json)");
+  }
+  const std::string summary_text = read_file(summary_path.string(), "", kMaxTextFileBytes);
   nlohmann::json summary_json;
   try {
-    summary >> summary_json;
+    summary_json = nlohmann::json::parse(summary_text);
     r.final_task_score = summary_json.at("task_score").get<double>();
     r.final_container_score = summary_json.at("container_score").get<double>();
     r.evaluations = summary_json.value("evaluations", 0.0);
@@ -49,7 +52,7 @@ RunRecord read_run_record(const std::string& dir) {
 
   // the score columns of progress.csv, found by name
   const fs::path progress_path = folder / "progress.csv";
-  std::ifstream progress(progress_path);
+  std::istringstream progress(read_file(progress_path.string(), "", kMaxTextFileBytes));
   std::string line;
   if (!progress || !std::getline(progress, line))
     throw std::runtime_error("cannot read " + progress_path.string());

@@ -1,6 +1,7 @@
 #include "engine/util/file_read.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,7 +48,38 @@ TEST(FileReadTest, AnUnreadableFileIsNamedInTheError) {
 TEST(FileReadTest, AFolderIsNotAReadableFile) {
   const fs::path dir = fresh_folder("file-read-folder");
   EXPECT_EQ(read_file_if_readable(dir.string()), std::nullopt);
-  EXPECT_EQ(read_error(dir.string(), "config file"), "cannot read config file " + dir.string());
+  EXPECT_EQ(read_error(dir.string(), "config file"),
+            "cannot read config file " + dir.string() + ": not a regular file");
+  fs::remove_all(dir);
+}
+
+// /dev/zero (or a link to it) would grow a read without end; a FIFO would block it
+TEST(FileReadTest, ADeviceAFifoOrALinkToThemIsRefusedBeforeAnyRead) {
+  const fs::path dir = fresh_folder("file-read-device");
+  fs::create_symlink("/dev/zero", dir / "zero.json");
+  ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0600), 0);
+  for (const std::string& p :
+       {std::string("/dev/zero"), (dir / "zero.json").string(), (dir / "fifo").string()}) {
+    EXPECT_EQ(read_error(p, "genome file"),
+              "cannot read genome file " + p + ": not a regular file");
+    EXPECT_EQ(read_file_if_readable(p), std::nullopt);
+  }
+  // a link to a regular file is followed
+  write_bytes(dir / "real", "{}");
+  fs::create_symlink(dir / "real", dir / "link");
+  EXPECT_EQ(read_file((dir / "link").string()), "{}");
+  fs::remove_all(dir);
+}
+
+TEST(FileReadTest, AFileLargerThanItsKindsCapIsRefusedUnread) {
+  const fs::path dir = fresh_folder("file-read-cap");
+  write_bytes(dir / "big", std::string(101, 'x'));
+  EXPECT_EQ(testing::error_message<std::runtime_error>(
+                [&] { read_file((dir / "big").string(), "config file", 100); }),
+            "cannot read config file " + (dir / "big").string() +
+                ": 101 bytes, more than the 100 such a file may have");
+  EXPECT_EQ(read_file_if_readable((dir / "big").string(), 100), std::nullopt);
+  EXPECT_EQ(read_file((dir / "big").string(), "", 101).size(), 101u);
   fs::remove_all(dir);
 }
 
