@@ -22,6 +22,7 @@ add_executable(engine_tests
   engine/util/file_read_test.cc
   engine/util/number_format_test.cc
   engine/util/quantiles_test.cc
+  engine/util/text_quoting_test.cc
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine ruda_mpi Eigen3::Eigen GTest::gtest_main)

@@ -10,6 +10,7 @@
 
 #include "engine/util/atomic_file.h"
 #include "engine/util/progress.h"
+#include "engine/util/text_quoting.h"
 #include "tasks/run/experiment.h"
 #include "tools/commands.h"
 
@@ -160,7 +161,8 @@ int run_experiment(const RunOptions& o) {
     // an MPI worker that stopped answering, a full disk: what was done up to the last
     // checkpoint is kept
     throw std::runtime_error(std::string(e.what()) +
-                             "; continue from the last checkpoint with: ruda run --resume " + dir);
+                             "; continue from the last checkpoint with: ruda run --resume " +
+                             shell_quoted(dir));
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -168,7 +170,7 @@ int run_experiment(const RunOptions& o) {
     std::fprintf(stderr,
                  "interrupted at iteration %d: checkpoint written; continue with: ruda run "
                  "--resume %s\n",
-                 experiment.loop().next_iteration(), dir.c_str());
+                 experiment.loop().next_iteration(), shell_quoted(dir).c_str());
     return 130;
   }
 

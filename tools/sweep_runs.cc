@@ -15,6 +15,7 @@
 #include "engine/util/child_process.h"
 #include "engine/util/file_read.h"
 #include "engine/util/progress.h"
+#include "engine/util/text_quoting.h"
 #include "tools/commands.h"
 
 namespace ruda {
@@ -147,6 +148,7 @@ int submit_sweep_to_slurm(SweepOptions o, const SlurmRequest& r,
         "leave --submit out to only write the scripts)");
   }
   const fs::path folder = o.out.empty() ? fs::path("results/sweep") : fs::path(o.out);
+  check_folders_for_slurm(folder.string());  // before plan_sweep creates anything
   if (r.submit) refuse_while_jobs_remain(folder);
   o.threads = r.options.cpus_per_run;
   const SweepPlan plan = plan_sweep(o, self_executable());
@@ -164,9 +166,9 @@ int submit_sweep_to_slurm(SweepOptions o, const SlurmRequest& r,
       std::printf(
           "submit with:\n  jobid=$(sbatch --parsable %s) &&\n  sbatch "
           "--dependency=afterany:$jobid %s\n",
-          s.array_script.c_str(), s.analysis_script.c_str());
+          shell_quoted(s.array_script).c_str(), shell_quoted(s.analysis_script).c_str());
     } else {
-      std::printf("submit with:\n  sbatch %s\n", s.analysis_script.c_str());
+      std::printf("submit with:\n  sbatch %s\n", shell_quoted(s.analysis_script).c_str());
     }
     return 0;
   }

@@ -9,6 +9,7 @@ add_library(ruda_util STATIC
   number_format.cc
   progress.cc
   quantiles.cc
+  text_quoting.cc
 )
 target_include_directories(ruda_util PUBLIC ${CMAKE_SOURCE_DIR})
 # build_info.cc alone carries the build's flags and parts (engine/CMakeLists.txt adds the parts)

@@ -6,6 +6,7 @@
 
 #include "engine/util/atomic_file.h"
 #include "engine/util/number_format.h"
+#include "engine/util/text_quoting.h"
 #include "tasks/analysis/analysis_parts.h"
 #include "tasks/analysis/run_metrics.h"
 #include "tasks/analysis/statistics.h"
@@ -131,8 +132,8 @@ FinalValues write_final_csv(const RunGroups& groups, const std::filesystem::path
   FinalValues finals;
   for (const auto& [key, g] : groups) {
     for (const RunRecord* r : g) {
-      final_csv +=
-          key.first + "," + key.second + "," + std::to_string(r->config.seed) + "," + r->dir;
+      final_csv += key.first + "," + key.second + "," + std::to_string(r->config.seed) + "," +
+                   csv_cell(r->dir);
       std::map<std::string, double> values;
       for (const auto& m : task_metrics(key.first)) {
         values[metric_id(m)] = run_metric(*r, m);

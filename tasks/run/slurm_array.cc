@@ -10,6 +10,7 @@
 
 #include "engine/util/atomic_file.h"
 #include "engine/util/binary_io.h"
+#include "engine/util/text_quoting.h"
 
 namespace ruda {
 namespace {
@@ -104,6 +105,11 @@ std::string job_name(const SweepPlan& plan) {
 
 }  // namespace
 
+void check_folders_for_slurm(const std::string& out) {
+  check_path_for_slurm(fs::current_path().string());
+  check_path_for_slurm(fs::absolute(out).lexically_normal().string());
+}
+
 void check_slurm_options(const SlurmOptions& o) {
   if (o.cpus_per_run < 1) throw std::invalid_argument("--cpus-per-run must be at least 1");
   if (o.runs_per_node < 1) throw std::invalid_argument("--runs-per-node must be at least 1");
@@ -143,7 +149,9 @@ std::string slurm_array_script(const SweepPlan& plan, const SlurmOptions& o,
   // with MPI, a task per rank and srun places them; without, one task holding every run's CPUs
   s << "#SBATCH --ntasks=" << (mpi ? per_task * o.mpi_ranks : 1) << "\n";
   s << "#SBATCH --cpus-per-task=" << (mpi ? o.cpus_per_run : per_task * o.cpus_per_run) << "\n";
-  s << "#SBATCH --output=" << (absolute_folder(plan) / "logs" / "slurm-%A_%a.out").string() << "\n";
+  // Slurm expands % in the file name: the folder's own %s doubled
+  s << "#SBATCH --output=" << sbatch_filename((absolute_folder(plan) / "logs").string())
+    << "/slurm-%A_%a.out\n";
   s << "#SBATCH --requeue\n";
   s << "#SBATCH --signal=B:TERM@60\n";
   s << "# written by ruda (tasks/run/slurm_array.h): " << n << " runs, " << per_task
@@ -218,8 +226,8 @@ std::string slurm_analysis_script(const SweepPlan& plan, const SlurmOptions& o,
   write_header(s, o, job_name(plan) + "-analysis", workdir);
   s << "#SBATCH --ntasks=1\n";
   s << "#SBATCH --cpus-per-task=1\n";
-  s << "#SBATCH --output=" << (absolute_folder(plan) / "logs" / "slurm-analysis-%j.out").string()
-    << "\n";
+  s << "#SBATCH --output=" << sbatch_filename((absolute_folder(plan) / "logs").string())
+    << "/slurm-analysis-%j.out\n";
   s << "# written by ruda (tasks/run/slurm_array.h): the sweep's analysis once its array has "
        "ended\n";
   s << "set -u\n";

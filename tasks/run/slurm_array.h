@@ -35,6 +35,10 @@ struct SlurmOptions {
 // one-line errors for options sbatch would refuse or misread; throws std::invalid_argument
 void check_slurm_options(const SlurmOptions& options);
 
+// throws std::invalid_argument when the working folder or the sweep's folder `out` holds white
+// space, which #SBATCH lines cannot take: called before anything is created
+void check_folders_for_slurm(const std::string& out);
+
 // what the analysis job runs: `analyze` always, or `complete` instead when every run of the
 // grid has finished (ruda reproduce: the claims need the whole grid)
 struct SlurmAnalysis {

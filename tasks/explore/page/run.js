@@ -4,6 +4,8 @@
 // orientation (elite_details.js, window.RUDA_DETAILS) load once the scatter is drawn.
 "use strict";
 (function () {
+  // a POSIX shell word that is the text itself (engine/util/text_quoting.h's shell_quoted)
+  const shellQuoted = t => "'" + String(t).replace(/'/g, "'\\''") + "'";
   const D = window.RUDA_DATA, C = window.RudaCharts, E = D.elites, N = E.count;
   const $ = id => document.getElementById(id);
   const VIRIDIS = [[68, 1, 84], [72, 40, 120], [62, 74, 137], [49, 104, 142], [38, 130, 142], [31, 158, 137], [53, 183, 121], [109, 205, 89], [180, 222, 44], [253, 231, 37]];
@@ -203,7 +205,7 @@
       panel.appendChild(v);
     } else {
       const p = C.el("p", "No video of this elite" + (D.video_note ? " (" + D.video_note + ")" : "") + ". Render it with ");
-      p.appendChild(C.el("code", "ruda render --run " + D.run_dir + " --select index:" + i));
+      p.appendChild(C.el("code", "ruda render --run " + shellQuoted(D.run_dir) + " --select index:" + i));
       panel.appendChild(p);
     }
     panel.appendChild(C.table(["", ""], eliteLines(i)));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/util/text_quoting.h"
 #include "tasks/explore/csv_table.h"
 #include "tasks/explore/descriptor_projection.h"
 #include "tasks/explore/js_literal.h"
@@ -35,6 +36,17 @@ TEST(CsvTableTest, RefusesARowOfTheWrongWidthNamingTheLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv: line 3 has 1 cells"), std::string::npos);
   }
+}
+
+TEST(CsvTableTest, ReadsRfc4180CellsBackAsCsvCellWroteThem) {
+  // final.csv's dir column: a folder named with a comma, quotes and a line break
+  const std::string dir = "results/a,b \"c\"\nd";
+  const CsvTable t = parse_csv("task,dir,x\r\nforward," + csv_cell(dir) + ",1.5\r\n\n", "f.csv");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][1], dir);
+  EXPECT_EQ(t.numbers(2)[0], 1.5);
+  // an unclosed quote is refused
+  EXPECT_THROW(parse_csv("a,b\n\"1,2\n", "bad.csv"), std::runtime_error);
 }
 
 TEST(JsLiteralTest, WritesFixedFormatNumbersAndNullForNaN) {

@@ -93,6 +93,27 @@ TEST(SlurmArrayTest, OneArrayTaskPerRunWithItsCpusAndTheFaultOptions) {
   fs::remove_all(out.parent_path());
 }
 
+TEST(SlurmArrayTest, APercentInTheFolderIsDoubledWhereSlurmExpandsIt) {
+  const fs::path out = fresh_folder("slurm-percent") / "sweep%j";
+  const SweepPlan plan = plan_sweep(four_runs(out, 1), kRuda);
+  const SlurmScripts s = write_slurm_scripts(plan, SlurmOptions{}, analyze_only(plan));
+  const std::string logs = (fs::absolute(out).parent_path() / "sweep%%j" / "logs").string();
+  EXPECT_TRUE(has_line(read_all(s.array_script), "#SBATCH --output=" + logs + "/slurm-%A_%a.out"));
+  EXPECT_TRUE(
+      has_line(read_all(s.analysis_script), "#SBATCH --output=" + logs + "/slurm-analysis-%j.out"));
+  fs::remove_all(out.parent_path());
+}
+
+TEST(SlurmArrayTest, AFolderWithWhiteSpaceIsRefusedBeforeAnythingIsCreated) {
+  const fs::path parent = fresh_folder("slurm-space");
+  const fs::path out = parent / "my sweep";
+  EXPECT_NE(error_message([&] { check_folders_for_slurm(out.string()); }).find("white space"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NO_THROW(check_folders_for_slurm((parent / "sweep").string()));
+  fs::remove_all(parent);
+}
+
 TEST(SlurmArrayTest, TheTasksFileHoldsTheLocalSweepsCommandsInGridOrder) {
   const fs::path out = fresh_folder("slurm-tasks") / "sweep";
   const SweepPlan plan = plan_sweep(four_runs(out, 2), kRuda);
