@@ -231,6 +231,16 @@ set_tests_properties(cli.render_unknown_selection PROPERTIES FIXTURES_REQUIRED r
 ruda_cli_test(cli.render_one_video_for_several 1 "ruda: error: --out .*two.mp4 names one video but 2 behaviours are selected: add --montage"
               ${RUDA_BIN} render --run ${RENDER_RUN} --select top:2 --out ${CMAKE_CURRENT_BINARY_DIR}/two.mp4)
 set_tests_properties(cli.render_one_video_for_several PROPERTIES FIXTURES_REQUIRED render_run)
+# an existing video is not replaced without --force, and no folder is written through a link
+file(WRITE ${CLI_FIXTURES}/existing.mp4 "a user's video\n")
+file(MAKE_DIRECTORY ${CLI_FIXTURES}/link-target)
+file(CREATE_LINK ${CLI_FIXTURES}/link-target ${CLI_FIXTURES}/linked-videos SYMBOLIC)
+ruda_cli_test(cli.render_existing_output 1 "ruda: error: .*existing.mp4 already exists: remove it, choose another --out, or give --force"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --out ${CLI_FIXTURES}/existing.mp4)
+set_tests_properties(cli.render_existing_output PROPERTIES FIXTURES_REQUIRED render_run)
+ruda_cli_test(cli.render_through_a_link 1 "ruda: error: .*linked-videos is a symbolic link: ruda does not write through one"
+              ${RUDA_BIN} render --run ${RENDER_RUN} --out ${CLI_FIXTURES}/linked-videos)
+set_tests_properties(cli.render_through_a_link PROPERTIES FIXTURES_REQUIRED render_run)
 ruda_cli_test(cli.render_unwritable_output 1 "ruda: error: cannot write to /dev/null/videos"
               ${RUDA_BIN} render --run ${RENDER_RUN} --out /dev/null/videos)
 set_tests_properties(cli.render_unwritable_output PROPERTIES FIXTURES_REQUIRED render_run)
@@ -247,7 +257,7 @@ ruda_cli_test(cli.render_odd_size 1 "ruda: error: --width and --height must be e
 add_test(NAME cli.render_binary_does_not_link_egl
          COMMAND sh -c "ldd '${RUDA_BIN}' | grep -q libOSMesa && ! ldd '${RUDA_BIN}' | grep -q libEGL")
 ruda_cli_test(cli.render_genome_file 0 "video:  .*walker.mp4.*poster: .*walker.png.*5 frames of 320x240"
-              ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --seconds 0.5 --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4)
+              ${RUDA_BIN} render --genome ${CMAKE_CURRENT_BINARY_DIR}/walker.json --seconds 0.5 --fps 10 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/walker.mp4 --force)
 
 else()
   # a build without rendering refuses with the option and the packages

@@ -14,7 +14,7 @@ namespace {
 struct RenderOptions {
   std::string run, genome_file, select = "best", out, model, quality = "standard";
   std::uint64_t seed = 0;
-  bool no_trace = false;
+  bool no_trace = false, force = false;
   RenderSettings settings;
   CLI::Option *model_opt = nullptr, *engine_opt = nullptr;
 };
@@ -52,7 +52,7 @@ int run_render(RenderOptions& o) {
   } else {
     items = render_items_from_genomes(o.genome_file, read_genome_file(o.genome_file));
   }
-  const RenderOutputs planned = plan_render_outputs(o.out, items, o.settings.montage);
+  const RenderOutputs planned = plan_render_outputs(o.out, items, o.settings.montage, o.force);
   ModelPtr model = load_model(model_path);
 
   // run
@@ -86,6 +86,7 @@ CommandAction add_render_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", o->out,
                   "a folder (default RUN/videos), or FILE.mp4 for one video with FILE.png beside");
+  sub->add_flag("--force", o->force, "replace videos and posters that already exist");
   sub->add_option("--width", o->settings.width, "image width (even)")->capture_default_str();
   sub->add_option("--height", o->settings.height, "image height (even)")->capture_default_str();
   sub->add_option("--fps", o->settings.fps, "frames per second")->capture_default_str();

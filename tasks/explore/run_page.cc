@@ -180,7 +180,8 @@ RunPageReport write_run_page(const std::string& run_dir, const std::string& out_
     RenderSettings settings = o.render;
     settings.engine = config.engine;
     settings.dart_collision = config.dart_collision;
-    const RenderOutputs planned = plan_render_outputs((out / "videos").string(), items, false);
+    const RenderOutputs planned = plan_render_outputs((out / "videos").string(), items, false,
+                                                      /*overwrite=*/true);
     ModelPtr model = load_model(config.model);
     report.videos = render_elites(model.get(), items, settings, planned, o.progress).videos;
   }

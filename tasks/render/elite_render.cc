@@ -163,13 +163,36 @@ int RenderSettings::frames() const {
   return std::max(1, static_cast<int>(std::lround(fps * seconds)));
 }
 
+namespace {
+
+// the plan's files must be new unless overwrite, and never links
+void refuse_clobbering(const RenderOutputs& plan, bool overwrite) {
+  std::vector<std::string> files = plan.videos;
+  files.push_back(plan.poster);
+  for (const auto& f : files) {
+    if (fs::is_symlink(f)) {
+      throw std::runtime_error(f + " is a symbolic link: ruda does not write through one");
+    }
+    if (!overwrite && fs::exists(f)) {
+      throw std::runtime_error(f + " already exists: remove it, choose another --out, or give " +
+                               "--force");
+    }
+  }
+}
+
+}  // namespace
+
 RenderOutputs plan_render_outputs(const std::string& out, const std::vector<RenderItem>& items,
-                                  bool montage) {
+                                  bool montage, bool overwrite) {
   if (items.empty()) throw std::invalid_argument("nothing selected to render");
   RenderOutputs plan;
   const fs::path path(out);
   fs::path folder = path.extension() == ".mp4" ? path.parent_path() : path;
   if (folder.empty()) folder = ".";
+  if (fs::is_symlink(folder)) {
+    throw std::runtime_error(folder.string() + " is a symbolic link: ruda does not write through " +
+                             "one");
+  }
   std::error_code error;
   fs::create_directories(folder, error);
   if (error || !fs::is_directory(folder)) {
@@ -184,6 +207,7 @@ RenderOutputs plan_render_outputs(const std::string& out, const std::vector<Rend
     }
     plan.videos = {out};
     plan.poster = fs::path(out).replace_extension(".png").string();
+    refuse_clobbering(plan, overwrite);
     return plan;
   }
   if (montage) {
@@ -192,6 +216,7 @@ RenderOutputs plan_render_outputs(const std::string& out, const std::vector<Rend
     for (const auto& item : items) plan.videos.push_back((folder / (item.name + ".mp4")).string());
   }
   plan.poster = (folder / "poster.png").string();
+  refuse_clobbering(plan, overwrite);
   return plan;
 }
 

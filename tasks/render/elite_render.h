@@ -57,9 +57,10 @@ struct RenderOutputs {
 // where the files go: `out` ending in .mp4 is the one video (one behaviour, or --montage) with
 // its poster beside it (.png); anything else is a folder (made if missing) holding NAME.mp4 per
 // behaviour or montage.mp4, and poster.png. throws std::invalid_argument for one .mp4 and
-// several separate videos
+// several separate videos; std::runtime_error when an output exists and overwrite is false, and
+// when the folder is a symbolic link (ruda writes only where the path says, never through a link)
 RenderOutputs plan_render_outputs(const std::string& out, const std::vector<RenderItem>& items,
-                                  bool montage);
+                                  bool montage, bool overwrite = false);
 
 // the elites `selection` names in the run folder dir (its config.json and archive/), with
 // captions; *config is the run's (its model resolved: what to replay with, on which engine).

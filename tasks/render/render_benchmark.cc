@@ -75,7 +75,8 @@ RenderBenchmarkReport run_render_benchmark(const mjModel* m,
   item.lines = {{"genome", "random"}};
   std::vector<double> walls;
   try {
-    const RenderOutputs planned = plan_render_outputs(folder.string(), {item}, false);
+    const RenderOutputs planned =
+        plan_render_outputs(folder.string(), {item}, false, /*overwrite=*/true);
     for (int r = 0; r < clip_runs; ++r) {
       const auto t0 = Clock::now();
       const RenderOutputs out = render_elites(m, {item}, settings, planned);
