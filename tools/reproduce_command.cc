@@ -8,6 +8,7 @@
 
 #include "engine/util/child_process.h"
 #include "engine/util/file_read.h"
+#include "engine/util/text_quoting.h"
 #include "tasks/analysis/analysis.h"
 #include "tasks/analysis/claims.h"
 #include "tasks/analysis/reproduction.h"
@@ -45,10 +46,10 @@ std::string repeat_command(const ReproduceOptions& o) {
   std::string c = "ruda reproduce --tasks " + joined(s.tasks) + " --variants " +
                   joined(s.variants) + " --seeds " + joined(s.seeds) + " --iterations " +
                   std::to_string(s.iterations);
-  if (!s.config.empty()) c += " --config " + s.config;
+  if (!s.config.empty()) c += " --config " + shell_quoted(s.config);
   if (!s.engine.empty()) c += " --engine " + s.engine;
-  if (!o.claims.empty()) c += " --claims " + o.claims;
-  return c + " --jobs " + std::to_string(s.jobs) + " --out " + s.out;
+  if (!o.claims.empty()) c += " --claims " + shell_quoted(o.claims);
+  return c + " --jobs " + std::to_string(s.jobs) + " --out " + shell_quoted(s.out);
 }
 
 // the arguments of `ruda reproduce` on the same grid, run where every run has finished: nothing

@@ -3,6 +3,10 @@
 namespace ruda {
 
 std::string shell_quoted(const std::string& text) {
+  // a word of only these needs no quotes (as Python's shlex.quote)
+  constexpr const char* kSafe =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_@%+=:,./-";
+  if (!text.empty() && text.find_first_not_of(kSafe) == std::string::npos) return text;
   std::string q = "'";
   for (char c : text) {
     if (c == '\'') {

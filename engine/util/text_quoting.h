@@ -6,8 +6,9 @@
 
 namespace ruda {
 
-// a POSIX shell word that is the text itself, whatever it holds: single-quoted, each ' written
-// '\'' ("it's" -> 'it'\''s'); for the commands ruda prints to copy and paste
+// a POSIX shell word that is the text itself, whatever it holds: as it is when it has only
+// letters, digits and _@%+=:,./- (a plain path), else single-quoted with each ' written '\''
+// ("it's" -> 'it'\''s'); for the commands ruda prints to copy and paste
 std::string shell_quoted(const std::string& text);
 
 // a CSV cell (RFC 4180): as it is, or double-quoted with each " doubled when it holds a comma, a

@@ -52,6 +52,12 @@ hostile="$out/odd \`touch $out/MARK1\` \$(touch $out/MARK2) 'q\" %"
 "$ruda" analyze "$out"/sweep/runs/* --out "$hostile" > "$out/hostile.log"
 if [ -e "$out/MARK1" ] || [ -e "$out/MARK2" ]; then echo "a command in --out ran"; exit 1; fi
 [ "$(ls "$hostile/figures" | wc -l)" -eq ${#figures[@]} ] || { echo "figures under a hostile --out"; exit 1; }
+# the same through a whole sweep whose --out carries the commands
+hostile_sweep="$out/sweep \`touch $out/MARK3\` \$(touch $out/MARK4)"
+"$ruda" sweep --tasks forward --variants hc --seeds 1 --iterations 2 --jobs 1 \
+  --config "$out/small.json" --out "$hostile_sweep" > "$out/hostile-sweep.log"
+if [ -e "$out/MARK3" ] || [ -e "$out/MARK4" ]; then echo "a command in sweep --out ran"; exit 1; fi
+[ -s "$hostile_sweep/analysis/report.md" ] || { echo "no analysis under a hostile sweep --out"; exit 1; }
 # a folder that is not a finished run is refused
 if "$ruda" analyze "$out/sweep/logs" 2> "$out/err.log"; then echo "accepted a non-run"; exit 1; fi
 grep -q "is not a run folder" "$out/err.log"

@@ -5,7 +5,7 @@
 "use strict";
 (function () {
   // a POSIX shell word that is the text itself (engine/util/text_quoting.h's shell_quoted)
-  const shellQuoted = t => "'" + String(t).replace(/'/g, "'\\''") + "'";
+  const shellQuoted = t => /^[A-Za-z0-9_@%+=:,.\/-]+$/.test(String(t)) ? String(t) : "'" + String(t).replace(/'/g, "'\\''") + "'";
   const D = window.RUDA_DATA, C = window.RudaCharts, E = D.elites, N = E.count;
   const $ = id => document.getElementById(id);
   const VIRIDIS = [[68, 1, 84], [72, 40, 120], [62, 74, 137], [49, 104, 142], [38, 130, 142], [31, 158, 137], [53, 183, 121], [109, 205, 89], [180, 222, 44], [253, 231, 37]];

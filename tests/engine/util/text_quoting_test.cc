@@ -20,6 +20,8 @@ std::string through_the_shell(const std::string& word) {
 
 TEST(TextQuotingTest, AShellWordIsTheTextItselfAndRunsNothing) {
   EXPECT_EQ(shell_quoted("it's"), "'it'\\''s'");
+  EXPECT_EQ(shell_quoted("results/run-1"), "results/run-1");  // a plain path stays as it is
+  EXPECT_EQ(shell_quoted("a b"), "'a b'");
   for (const std::string& text :
        {std::string("plain"), std::string("a b"), std::string("it's"), std::string("$(echo ran)"),
         std::string("`echo ran`"), std::string("a\nb"), std::string("\"q\" \\ ; | & * ~"),
