@@ -47,14 +47,16 @@ nlohmann::json build_json() {
           {"dart", b.dart}};
 }
 
-// what resume keeps of progress.csv, its first `bytes`, checked before anything is cut: whole
-// lines (LF, no CR) of the header's width, one per iteration the checkpoint has done; throws a
-// one-line reason otherwise
-void check_kept_progress(const fs::path& progress, std::uintmax_t bytes, int iterations) {
+// what resume keeps of progress.csv, its first `bytes`, checked before anything is cut: a
+// regular file holding whole lines (LF, no CR) of the header's width, one per iteration the
+// checkpoint has done; returns the header line (its line break included), throws a one-line
+// reason otherwise
+std::string check_kept_progress(const fs::path& progress, std::uintmax_t bytes, int iterations) {
   const std::string name = progress.string();
   std::ifstream in(progress, std::ios::binary);
   std::string kept(bytes, '\0');
-  if (!in.read(kept.data(), static_cast<std::streamsize>(bytes))) {
+  if (!fs::is_regular_file(progress) ||
+      !in.read(kept.data(), static_cast<std::streamsize>(bytes))) {
     throw std::runtime_error(name + " is shorter than its checkpoint says");
   }
   if (kept.empty() || kept.back() != '\n') {
@@ -83,6 +85,7 @@ void check_kept_progress(const fs::path& progress, std::uintmax_t bytes, int ite
                              " iterations before its checkpoint's byte, the checkpoint " +
                              std::to_string(iterations) + ": not resumed, nothing changed");
   }
+  return kept.substr(0, kept.find('\n') + 1);
 }
 
 nlohmann::json number_or_null(double x) {
@@ -251,16 +254,11 @@ void Experiment::resume() {
   evaluation_s_ = d.evaluation_s;
 
   // progress.csv back to what the checkpoint had seen, once what it keeps is checked
-  if (!fs::is_regular_file(progress) || fs::file_size(progress) < d.progress_bytes) {
-    throw std::runtime_error(progress.string() + " is shorter than its checkpoint says");
-  }
-  check_kept_progress(progress, d.progress_bytes, loop_->next_iteration());
+  const std::string header =
+      check_kept_progress(progress, d.progress_bytes, loop_->next_iteration());
   fs::resize_file(progress, d.progress_bytes);
   // a run begun by a ruda without the QD metrics' columns goes on without them
-  std::ifstream in(progress);
-  std::string header;
-  std::getline(in, header);
-  progress_has_qd_metrics_ = header + "\n" != progress_header();
+  progress_has_qd_metrics_ = header != progress_header();
 }
 
 void Experiment::checkpoint() {

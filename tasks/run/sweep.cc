@@ -14,10 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-}  // namespace
-
-namespace {
-
 // throws when a list names one value twice
 template <typename T>
 void refuse_repeats(const std::vector<T>& values, const char* what) {
