@@ -21,6 +21,7 @@ add_executable(engine_tests
   engine/util/child_process_test.cc
   engine/util/file_read_test.cc
   engine/util/number_format_test.cc
+  engine/util/output_folder_test.cc
   engine/util/quantiles_test.cc
   engine/util/text_quoting_test.cc
 )
@@ -102,7 +103,7 @@ gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800
 # fuzz targets, one per reader of outside input (tests/fuzz): every build replays their corpora
 # (seeds, inputs the fuzzer found interesting, crash reproducers); with RUDA_FUZZ they are
 # libFuzzer binaries, which tools/fuzz.sh runs for a while in tools/test.sh's fuzz stage
-foreach(target config genome_file npy checkpoint run_folder mjcf)
+foreach(target config genome_file npy checkpoint run_folder mjcf csv)
   if(RUDA_FUZZ)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.cc)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
@@ -113,6 +114,9 @@ foreach(target config genome_file npy checkpoint run_folder mjcf)
   endif()
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(fuzz_${target} PRIVATE ruda_run)
+  if(target STREQUAL csv)
+    target_link_libraries(fuzz_${target} PRIVATE ruda_explore)
+  endif()
   add_test(NAME fuzz.${target}.corpus
            COMMAND fuzz_${target} ${replay} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
 endforeach()
@@ -169,6 +173,9 @@ ruda_cli_test(cli.eval_out_refuses_to_overwrite 1 "ruda: error: .*existing.json 
               ${RUDA_BIN} eval --random 1 --out ${CLI_FIXTURES}/existing.json)
 ruda_cli_test(cli.eval_out_unwritable_folder 1 "ruda: error: cannot write /no/such/folder/out.json"
               ${RUDA_BIN} eval --random 1 --out /no/such/folder/out.json)
+# a folder that exists but takes no file: refused before the batch is even sized
+ruda_cli_test(cli.eval_out_procfs 1 "ruda: error: cannot write /proc/ruda-eval.json: cannot create a temporary file"
+              ${RUDA_BIN} eval --random 100000000 --out /proc/ruda-eval.json)
 
 # ruda run: configuration errors, folders, and a real SIGKILL followed by --resume
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_config.json "{\"iterations\": 10, \"colour\": \"red\"}")
@@ -372,3 +379,11 @@ ruda_cli_test(cli.explore_unfinished_run 1 "ruda: error: .*unfinished-run has no
 ruda_cli_test(cli.explore_unwritable_output 1 "ruda: error: cannot write to /dev/null/explorer"
               ${RUDA_BIN} explore ${EXPLORE_SWEEP}/runs/forward-rmes-s1 --out /dev/null/explorer)
 set_tests_properties(cli.explore_unwritable_output PROPERTIES FIXTURES_REQUIRED explore_sweep)
+# a user's own folder is not written over without --force, and never through a link
+ruda_cli_test(cli.explore_refuses_a_users_folder 1 "ruda: error: .*not-empty exists and is not empty: choose another --out, or give --force"
+              ${RUDA_BIN} explore ${EXPLORE_SWEEP}/runs/forward-rmes-s1 --out ${CLI_FIXTURES}/not-empty)
+set_tests_properties(cli.explore_refuses_a_users_folder PROPERTIES FIXTURES_REQUIRED explore_sweep)
+file(CREATE_LINK ${CLI_FIXTURES}/link-target ${CLI_FIXTURES}/linked-folder SYMBOLIC)
+ruda_cli_test(cli.explore_through_a_link 1 "ruda: error: .*linked-folder is a symbolic link: ruda does not write through one"
+              ${RUDA_BIN} explore ${EXPLORE_SWEEP}/runs/forward-rmes-s1 --out ${CLI_FIXTURES}/linked-folder --force)
+set_tests_properties(cli.explore_through_a_link PROPERTIES FIXTURES_REQUIRED explore_sweep)

@@ -1,9 +1,8 @@
 // ruda analyze: the paper's figures and statistics from run folders; ruda sweep: a grid of runs,
 // then its analysis, here or as a Slurm job array.
 #include <cstdio>
-#include <filesystem>
 
-#include "engine/util/child_process.h"
+#include "engine/util/output_folder.h"
 #include "tasks/analysis/analysis.h"
 #include "tasks/run/sweep.h"
 #include "tools/commands.h"
@@ -23,7 +22,7 @@ int print_analysis(const AnalysisSummary& s, const std::string& out) {
 
 int run_sweep(const SweepOptions& o) {
   const SweepPlan plan = run_sweep_grid(o);
-  const std::string analysis = (std::filesystem::path(plan.folder) / "analysis").string();
+  const std::string analysis = sweep_analysis_folder(plan);
   return print_analysis(analyze_runs(plan.run_dirs, analysis), analysis);
 }
 
@@ -34,15 +33,7 @@ struct SweepCommand {
 
 // the Slurm array's analysis: ruda analyze on the grid's runs, those missing reported
 int submit_sweep(const SweepCommand& c) {
-  return submit_sweep_to_slurm(c.sweep, c.slurm, [](const SweepPlan& plan) {
-    SlurmAnalysis a;
-    a.analyze = {self_executable(), "analyze"};
-    a.analyze.insert(a.analyze.end(), plan.run_dirs.begin(), plan.run_dirs.end());
-    a.analyze.insert(
-        a.analyze.end(),
-        {"--out", (std::filesystem::path(plan.folder) / "analysis").string(), "--allow-missing"});
-    return a;
-  });
+  return submit_sweep_to_slurm(c.sweep, c.slurm, sweep_analysis_job);
 }
 
 }  // namespace
@@ -52,14 +43,17 @@ CommandAction add_analyze_command(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand(
       "analyze", "the paper's figures and statistics across replications, from run folders");
-  auto allow_missing = std::make_shared<bool>(false);
+  auto allow_missing = std::make_shared<bool>(false), force = std::make_shared<bool>(false);
   sub->add_option("runs", *dirs, "finished run folders")->required();
   sub->add_option("--out", *out, "output folder (default results/analysis)");
+  sub->add_flag("--force", *force,
+                "write into an --out that already holds files, replacing ruda's own there");
   sub->add_flag("--allow-missing", *allow_missing,
                 "analyse the finished runs and list the unfinished and absent ones as missing, "
                 "instead of refusing them (a Slurm sweep's analysis job)");
-  return [dirs, out, allow_missing] {
+  return [dirs, out, allow_missing, force] {
     const std::string o = out->empty() ? "results/analysis" : *out;
+    check_output_folder(o, *force);
     return print_analysis(*allow_missing ? analyze_finished_runs(*dirs, o) : analyze_runs(*dirs, o),
                           o);
   };

@@ -10,6 +10,7 @@
 #include "engine/mujoco_model.h"
 #include "engine/random_genomes.h"
 #include "engine/render/offscreen_renderer.h"
+#include "engine/util/output_folder.h"
 #include "engine/util/progress.h"
 #include "tasks/compare/compare_report.h"
 #include "tasks/render/side_by_side.h"
@@ -27,7 +28,8 @@ struct CompareCommandOptions {
   int random = 0;
   std::string genome_file, run, select = "top:20", out, model;
   std::uint64_t seed = 1;
-  int videos = 0;  // side-by-side clips of the first controllers
+  int videos = 0;      // side-by-side clips of the first controllers
+  bool force = false;  // write into an --out that already holds files
   CompareOptions compare;
   CLI::Option *random_opt = nullptr, *model_opt = nullptr;
 };
@@ -50,9 +52,7 @@ int run_compare(CompareCommandOptions& o) {
     throw std::runtime_error("--video: " + why);
   }
   const std::string dir = o.out.empty() ? timestamped_folder("compare") : o.out;
-  if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {
-    throw std::runtime_error(dir + " exists and is not empty: choose another --out");
-  }
+  check_output_folder(dir, o.force);
 
   // load the controllers and the model they belong to
   std::vector<Genome> genomes;
@@ -145,6 +145,8 @@ CommandAction add_compare_command(CLI::App& app) {
                   "OUT/videos/")
       ->capture_default_str();
   sub->add_option("--out", o->out, "output folder (default results/compare-DATE)");
+  sub->add_flag("--force", o->force,
+                "write into an --out that already holds files, replacing ruda's own there");
   add_threads_option(sub, o->compare.threads);
   add_model_option(sub, o->model);
   o->model_opt = sub->get_option("--model");

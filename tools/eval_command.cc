@@ -1,9 +1,7 @@
 // ruda eval: evaluate genomes from a file or random ones and print the results as JSON.
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +12,7 @@
 #include "engine/random_genomes.h"
 #include "engine/result_json.h"
 #include "engine/util/atomic_file.h"
+#include "engine/util/output_folder.h"
 #include "engine/util/progress.h"
 #include "tools/commands.h"
 
@@ -32,16 +31,7 @@ struct EvalOptions {
 
 int run_eval(const EvalOptions& o) {
   // load; check the output can be written before any work is done
-  if (!o.out.empty()) {
-    if (std::filesystem::exists(o.out)) {
-      throw std::runtime_error(o.out + " already exists: remove it or choose another --out");
-    }
-    std::filesystem::path dir = std::filesystem::absolute(o.out).parent_path();
-    if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0) {
-      throw std::runtime_error("cannot write " + o.out + ": " + dir.string() +
-                               " is not a writable folder");
-    }
-  }
+  if (!o.out.empty()) check_new_output_file(o.out);
   // a genome and its result for each: refused before anything is allocated when they cannot fit
   if (o.genome_file.empty()) {
     check_batch_fits(o.random, sizeof(EvaluationResult) + kGenomeSize * sizeof(double), "--random");

@@ -42,6 +42,9 @@ CommandAction add_explore_command(CLI::App& app) {
   sub->add_option("folder", o->source, "a run folder, or a sweep folder (ruda sweep, reproduce)")
       ->required();
   sub->add_option("--out", o->out, "where the pages go (default FOLDER/explorer)");
+  sub->add_flag("--force", o->overwrite,
+                "write into an --out that already holds files (an earlier explorer's pages), "
+                "replacing ruda's own there");
   sub->add_option("--videos", o->videos,
                   "videos per run page: the K best elites by task score and the buffer's K best "
                   "(default 3 for a run, 0 for a sweep's runs)");

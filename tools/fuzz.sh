@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 build=$1
 seconds=${2:-30}
 keep=${3:-}
-targets=(config genome_file npy checkpoint run_folder mjcf)
+targets=(config genome_file npy checkpoint run_folder mjcf csv)
 findings="$build/fuzz-findings"
 rm -rf "$findings"
 mkdir -p "$findings"

@@ -2,7 +2,6 @@
 // local, under MPI or as a Slurm job array), ruda analyze on it, then claims.json and
 // reproduction.md.
 #include <cstdio>
-#include <filesystem>
 #include <numeric>
 #include <type_traits>
 
@@ -17,8 +16,6 @@
 
 namespace ruda {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct ReproduceOptions {
   SweepOptions sweep;
@@ -79,20 +76,15 @@ int reproduce(ReproduceOptions o) {
     // the analysis job: the claims when the whole grid has finished, else the analysis with
     // the runs missing listed
     return submit_sweep_to_slurm(o.sweep, o.slurm, [&o](const SweepPlan& plan) {
-      SlurmAnalysis a;
-      a.analyze = {self_executable(), "analyze"};
-      a.analyze.insert(a.analyze.end(), plan.run_dirs.begin(), plan.run_dirs.end());
-      a.analyze.insert(a.analyze.end(),
-                       {"--out", (fs::path(plan.folder) / "analysis").string(), "--allow-missing"});
+      SlurmAnalysis a = sweep_analysis_job(plan);
       a.complete = claims_command(o);
       return a;
     });
   }
   const SweepPlan plan = run_sweep_grid(o.sweep);
-  const fs::path folder(plan.folder);
   // each run's archive read once, for the analysis and the claims
   const std::vector<RunRecord> runs = read_run_records(plan.run_dirs);
-  const AnalysisSummary analysis = analyze_records(runs, (folder / "analysis").string());
+  const AnalysisSummary analysis = analyze_records(runs, sweep_analysis_folder(plan));
   const ReproductionSummary s = write_reproduction(
       runs, claims, plan.folder, {repeat_command(o), "analysis/report.md", o.sweep.jobs});
   std::printf(

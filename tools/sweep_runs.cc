@@ -14,6 +14,7 @@
 #include "engine/util/atomic_file.h"
 #include "engine/util/child_process.h"
 #include "engine/util/file_read.h"
+#include "engine/util/output_folder.h"
 #include "engine/util/progress.h"
 #include "engine/util/text_quoting.h"
 #include "tools/commands.h"
@@ -219,6 +220,21 @@ SweepPlan run_sweep_grid(const SweepOptions& o) {
   }
   if (failed) throw std::runtime_error(sweep_failure_message(failed, plan));
   return plan;
+}
+
+std::string sweep_analysis_folder(const SweepPlan& plan) {
+  const std::string folder = (std::filesystem::path(plan.folder) / "analysis").string();
+  check_output_folder(folder, true);
+  return folder;
+}
+
+SlurmAnalysis sweep_analysis_job(const SweepPlan& plan) {
+  SlurmAnalysis a;
+  a.analyze = {self_executable(), "analyze"};
+  a.analyze.insert(a.analyze.end(), plan.run_dirs.begin(), plan.run_dirs.end());
+  a.analyze.insert(a.analyze.end(),
+                   {"--out", sweep_analysis_folder(plan), "--allow-missing", "--force"});
+  return a;
 }
 
 }  // namespace ruda

@@ -14,6 +14,14 @@ namespace ruda {
 // throws std::runtime_error when runs failed (where their logs are and how to resume)
 SweepPlan run_sweep_grid(const SweepOptions& options);
 
+// the sweep's own analysis folder (FOLDER/analysis), checked for writing: replaced each time
+// the sweep is continued, never through a symbolic link (output_folder.h)
+std::string sweep_analysis_folder(const SweepPlan& plan);
+
+// the Slurm analysis job's ruda analyze: the grid's runs into its analysis folder, the runs
+// that did not finish listed as missing
+SlurmAnalysis sweep_analysis_job(const SweepPlan& plan);
+
 // --slurm and the options of its job array (slurm_array.h), and --submit
 struct SlurmRequest {
   bool slurm = false, submit = false;

@@ -1,12 +1,13 @@
 # the utilities every room shares, one home each: whole-file reads, atomic writes and their
-# temporaries, quantiles, child processes, number formatting, progress lines, the build's
-# description. the C++ standard library and POSIX only
+# temporaries, output folders, quantiles, child processes, number formatting, progress lines,
+# the build's description. the C++ standard library and POSIX only
 add_library(ruda_util STATIC
   atomic_file.cc
   build_info.cc
   child_process.cc
   file_read.cc
   number_format.cc
+  output_folder.cc
   progress.cc
   quantiles.cc
   text_quoting.cc

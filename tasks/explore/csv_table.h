@@ -1,5 +1,6 @@
 // The CSV files runs and analyses write (progress.csv, final.csv, curves-*.csv), read back as
-// named columns: plain comma-separated cells, no quoting (none of them needs it).
+// named columns: RFC 4180 cells (a quoted cell may hold commas, line breaks and "" for a quote,
+// as final.csv's run folders can).
 #pragma once
 
 #include <string>

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "engine/util/output_folder.h"
+
 namespace ruda {
 
 RenderSettings explorer_render_settings() {
@@ -26,6 +28,7 @@ ExploreReport explore(const ExploreOptions& o) {
   }
   const std::string out =
       o.out.empty() ? (fs::path(o.source) / "explorer").lexically_normal().string() : o.out;
+  check_output_folder(out, o.overwrite);
 
   RunPageOptions run;
   run.render = o.render;

@@ -16,9 +16,10 @@ namespace ruda {
 RenderSettings explorer_render_settings();
 
 struct ExploreOptions {
-  std::string source;  // a run folder or a sweep folder
-  std::string out;     // "": SOURCE/explorer
-  int videos = -1;     // per run page (run_page.h); -1: 3 for a run, 0 for a sweep's runs
+  std::string source;      // a run folder or a sweep folder
+  std::string out;         // "": SOURCE/explorer
+  bool overwrite = false;  // write into an out that already holds files (--force)
+  int videos = -1;         // per run page (run_page.h); -1: 3 for a run, 0 for a sweep's runs
   RenderSettings render = explorer_render_settings();
   std::function<void(int, int)> progress;  // render progress of the run being rendered
 };
@@ -32,6 +33,7 @@ struct ExploreReport {
 
 // writes the explorer's pages for options.source; throws std::runtime_error /
 // std::invalid_argument naming what is wrong (not a run or sweep folder, an unfinished run, an
+// out that holds files without overwrite or holds a symbolic link (output_folder.h), an
 // unwritable destination, a render that failed)
 ExploreReport explore(const ExploreOptions& options);
 

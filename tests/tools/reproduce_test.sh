@@ -45,6 +45,15 @@ cp "$out/claims.json" "$work/claims-first.json"
 grep -q "24 runs, 0 to do" "$work/second.log" || { cat "$work/second.log"; exit 1; }
 cmp "$out/claims.json" "$work/claims-first.json"
 
+# a path is data: a reproduction whose --out carries backquotes and $() runs no command
+hostile="$work/repro \`touch $work/MARK1\` \$(touch $work/MARK2)"
+"$ruda" reproduce --tasks forward --variants ruda,rmes --seeds 1,2 --iterations 1 \
+  --config "$work/small.json" --jobs 2 --out "$hostile" > "$work/hostile.log" 2>&1 ||
+  { cat "$work/hostile.log"; exit 1; }
+if [ -e "$work/MARK1" ] || [ -e "$work/MARK2" ]; then echo "a command in --out ran"; exit 1; fi
+[ -s "$hostile/reproduction.md" ] && [ -s "$hostile/analysis/report.md" ] ||
+  { echo "no reproduction under a hostile --out"; exit 1; }
+
 # a malformed claims file: one line, before any run
 echo '{"claims": [{"id": "X"}]}' > "$work/bad-claims.json"
 if "$ruda" reproduce --tasks forward --variants ruda --seeds 9 --iterations 1 \

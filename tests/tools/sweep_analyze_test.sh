@@ -58,6 +58,22 @@ hostile_sweep="$out/sweep \`touch $out/MARK3\` \$(touch $out/MARK4)"
   --config "$out/small.json" --out "$hostile_sweep" > "$out/hostile-sweep.log"
 if [ -e "$out/MARK3" ] || [ -e "$out/MARK4" ]; then echo "a command in sweep --out ran"; exit 1; fi
 [ -s "$hostile_sweep/analysis/report.md" ] || { echo "no analysis under a hostile sweep --out"; exit 1; }
+# a user's folder: refused without --force and left as it was; with --force the analysis goes in
+# beside the user's file; a folder holding a link is refused even with --force
+mkdir -p "$out/mine" && echo "my notes" > "$out/mine/notes.md"
+if "$ruda" analyze "$out"/sweep/runs/* --out "$out/mine" 2> "$out/mine.log"; then
+  echo "analyze wrote into a user's folder"; exit 1
+fi
+grep -q "mine exists and is not empty: choose another --out, or give --force" "$out/mine.log"
+[ "$(ls "$out/mine")" = "notes.md" ] || { echo "a refused analysis wrote files"; exit 1; }
+"$ruda" analyze "$out"/sweep/runs/* --out "$out/mine" --force > "$out/mine-force.log"
+[ -s "$out/mine/report.md" ] && [ "$(cat "$out/mine/notes.md")" = "my notes" ] ||
+  { echo "analyze --force"; exit 1; }
+mkdir -p "$out/elsewhere" && ln -s "$out/elsewhere" "$out/mine/data-link"
+if "$ruda" analyze "$out"/sweep/runs/* --out "$out/mine" --force 2> "$out/link.log"; then
+  echo "analyze accepted a folder holding a link"; exit 1
+fi
+grep -q "data-link is a symbolic link: ruda does not write through one" "$out/link.log"
 # a folder that is not a finished run is refused
 if "$ruda" analyze "$out/sweep/logs" 2> "$out/err.log"; then echo "accepted a non-run"; exit 1; fi
 grep -q "is not a run folder" "$out/err.log"
