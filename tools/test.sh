@@ -83,6 +83,6 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo 
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DRUDA_SANITIZE=address,undefined -DRUDA_FUZZ=ON \
   -DRUDA_DART=OFF >/dev/null
 cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_genome_file fuzz_npy fuzz_checkpoint \
-  fuzz_run_folder fuzz_mjcf
+  fuzz_run_folder fuzz_mjcf fuzz_csv
 tools/fuzz.sh build-fuzz "${RUDA_FUZZ_SECONDS:-20}"
 stage "done"
