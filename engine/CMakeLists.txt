@@ -6,6 +6,7 @@ add_subdirectory(util)
 add_library(ruda_engine STATIC
   batch_evaluator.cc
   controller.cc
+  contact_pairs.cc
   contact_rule.cc
   episode.cc
   evaluation.cc
@@ -13,6 +14,7 @@ add_library(ruda_engine STATIC
   hexapod.cc
   json_text.cc
   mujoco_model.cc
+  mujoco_simulator.cc
   orientation.cc
   random_genomes.cc
   replay.cc

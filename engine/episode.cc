@@ -5,13 +5,12 @@
 #include <numbers>
 #include <string>
 
-#include "engine/contact_rule.h"
 #include "engine/controller.h"
 #include "engine/float_mode.h"
 #include "engine/mujoco_model.h"
+#include "engine/mujoco_simulator.h"
 #include "engine/orientation.h"
 #include "engine/servo.h"
-#include "engine/servo_step.h"
 
 namespace ruda {
 namespace {
@@ -48,64 +47,12 @@ void update_targets(const EpisodePlan& plan, std::span<const double> genome,
   }
 }
 
-// the numerical trouble MuJoCo counted in d during the last step, as a status
-Status warning_status(const mjData* d, std::string* reason) {
-  if (d->warning[mjWARN_BADQACC].number || d->warning[mjWARN_BADQVEL].number ||
-      d->warning[mjWARN_BADQPOS].number) {
-    *reason = "simulation went unstable (MuJoCo reset the state on a bad qpos, qvel or qacc)";
-    return Status::kNumericalFailure;
-  }
-  if (d->warning[mjWARN_CONTACTFULL].number || d->warning[mjWARN_CNSTRFULL].number) {
-    *reason = "contacts or constraints exceeded the model's capacity (<size nconmax njmax>)";
-    return Status::kCapacityExceeded;
-  }
-  return Status::kValid;
-}
-
 // the torso's position and the paper's angles (orientation.h)
 Pose torso_pose(const HexapodLayout& h, const double* qpos) {
   const double* q = qpos + h.root_qpos;
   const TorsoAngles a = torso_angles(q + 3);
   return {q[0], q[1], q[2], a.roll, a.pitch, a.yaw, a.up_z};
 }
-
-// MuJoCo seen as an episode simulator: d's own arrays, MuJoCo's contacts and warnings
-class MujocoSimulator final : public EpisodeSimulator {
- public:
-  MujocoSimulator(const mjModel* m, const EpisodePlan& plan, mjData* d)
-      : m_(m), plan_(plan), d_(d) {}
-  // a full reset (warm-start included) makes the episode independent of d's past
-  void reset() override { mj_resetData(m_, d_); }
-  void prepare() override { mj_forward(m_, d_); }
-  void step() override { servo_step(m_, d_, plan_.servo, servo_); }
-  double actuator_force(int a) const override { return d_->actuator_force[a]; }
-  int nq() const override { return m_->nq; }
-  const double* qpos() const override { return d_->qpos; }
-  const double* qvel() const override { return d_->qvel; }
-  double* ctrl() override { return d_->ctrl; }
-  double time() const override { return d_->time; }
-  // the tibias' geoms where the step solved its contacts (servo_step's mj_fwdPosition)
-  int contacts(std::array<bool, kLegs>& touching) const override {
-    const HexapodLayout& h = plan_.layout;
-    const double floor_z = d_->geom_xpos[3 * h.floor_geom + 2];
-    for (int l = 0; l < kLegs; ++l) {
-      touching[l] = false;
-      for (int g : h.tibia_geoms[l]) {
-        touching[l] =
-            touching[l] || touches_floor(m_->geom_type[g], m_->geom_size + 3 * g,
-                                         d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, floor_z);
-      }
-    }
-    return d_->ncon;
-  }
-  Status trouble(std::string* reason) const override { return warning_status(d_, reason); }
-
- private:
-  const mjModel* m_;
-  const EpisodePlan& plan_;
-  mjData* d_;
-  ServoWorkspace servo_;
-};
 
 }  // namespace
 

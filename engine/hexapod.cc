@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/contact_pairs.h"
 #include "engine/mujoco_model.h"
 
 namespace ruda {
@@ -108,6 +109,7 @@ HexapodLayout find_hexapod_layout(const mjModel* m) {
     }
   }
   h.joint_sign = joint_signs(m);
+  check_pairs_restate_geoms(m);  // the contacts the tibias' geoms were read from are MuJoCo's
   for (int l = 0; l < kLegs; ++l) {
     const int hip = m->dof_jntid[h.hip_qvel[l]], knee = m->dof_jntid[h.knee_qvel[l]];
     // an angle's range is its joint's range seen through the joint's sign

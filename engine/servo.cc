@@ -35,6 +35,18 @@ double read_step_fraction(const mjModel* m) {
   return f;
 }
 
+// whether the solver starts at the servos' commands: the optional numeric, 1 when absent
+bool read_warm_start(const mjModel* m) {
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, kServoWarmStartName);
+  if (id < 0) return true;
+  const double v = m->numeric_size[id] == 1 ? m->numeric_data[m->numeric_adr[id]] : -1;
+  if (v != 0 && v != 1) {
+    throw MujocoError(std::string("numeric '") + kServoWarmStartName +
+                      "' must hold one value, 0 or 1");
+  }
+  return v == 1;
+}
+
 }  // namespace
 
 bool is_velocity_actuator(const mjModel* m, int a) {
@@ -54,6 +66,7 @@ ServoParameters find_servo(const mjModel* m, const HexapodLayout& h) {
   }
   ServoParameters s;
   s.step_fraction = read_step_fraction(m);
+  s.warm_start = read_warm_start(m);
   for (int l = 0; l < kLegs; ++l) {
     const int actuators[3] = {h.hip_actuator[l], h.knee_actuator[l], h.ankle_actuator[l]};
     const int qpos[3] = {h.hip_qpos[l], h.knee_qpos[l], h.ankle_qpos[l]};

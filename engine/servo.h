@@ -9,7 +9,10 @@
 // says it, so another robot file can change it.
 //   - velocity limits: each actuator's ctrlrange,
 //   - effort limits: each actuator's forcerange (symmetric),
-//   - step_fraction: <custom><numeric name="servo_step_fraction" data="..."/></custom>.
+//   - step_fraction: <custom><numeric name="servo_step_fraction" data="..."/></custom>,
+//   - warm start: <numeric name="servo_warm_start" data="0"/> starts MuJoCo's solver where
+//     MuJoCo would (the last step's accelerations) instead of at the servos' commands
+//     (servo_step.h); 1, the default, is what every run uses. 0 is there to measure the choice.
 // Every actuator must be a velocity actuator (<velocity kv=...>: gain kv, bias -kv qdot) on a
 // hinge with frictionloss > 0. MuJoCo realises the servo with the joint's friction row
 // (servo_step.h), DART with its own Joint::SERVO; neither applies the actuator's kv, which is
@@ -26,10 +29,12 @@ namespace ruda {
 
 inline constexpr int kServos = 3 * kLegs;  // hip, knee, ankle of each leg
 inline constexpr const char* kServoStepFractionName = "servo_step_fraction";
+inline constexpr const char* kServoWarmStartName = "servo_warm_start";
 
 // what the servo needs, per servo slot s = 3 * leg + {0 hip, 1 knee, 2 ankle}; immutable, shared
 struct ServoParameters {
   double step_fraction = 0;  // of the position error each physics step's command corrects
+  bool warm_start = true;    // MuJoCo's solver starts at the servos' commands (servo_step.h)
   std::array<int, kServos> actuator{}, qpos{}, qvel{};
   std::array<double, kServos> velocity_lo{}, velocity_hi{};  // rad/s
   std::array<double, kServos> force_lo{}, force_hi{};        // N·m

@@ -54,7 +54,17 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
     d->efc_frictionloss[r] = s.force_hi[k];
   }
   mj_fwdAcceleration(m, d);
+  // the solver's start: MuJoCo warm-starts from the last step's accelerations (or qacc_smooth,
+  // whichever costs less); a servo's is replaced by the one that reaches its command, which the
+  // solution takes whenever the servo is within its effort. The same problem and optimum (from
+  // one state the two starts' accelerations agree to 1e-9 rad/s²); Newton gets there in about
+  // half the iterations (models/README.md)
+  if (s.warm_start) {
+    for (int k = 0; k < kServos; ++k) d->qacc_warmstart[s.qvel[k]] = d->efc_aref[w.row[k]];
+  }
   mj_fwdConstraint(m, d);
+  ++w.steps;
+  w.solver_iterations += d->solver_iter;
   // no velocity-limit constraint, as the lab's DART 6.9 (servo_step.h): count the steps in which a
   // load back-drives a joint past its limit
   for (int k = 0; k < kServos; ++k) {
@@ -78,6 +88,21 @@ void servo_step(const mjModel* m, mjData* d, const ServoParameters& s, ServoWork
         std::clamp(d->efc_force[w.row[k]], s.force_lo[k], s.force_hi[k]);
   }
   mj_Euler(m, d);
+}
+
+ServoSolverSettings servo_solver_settings(const mjModel* m, const ServoParameters& servo) {
+  ServoSolverSettings s;
+  s.warm_start = servo.warm_start;
+  const mjOption& o = m->opt;
+  s.solver = o.solver == mjSOL_NEWTON ? "Newton" : o.solver == mjSOL_CG ? "CG" : "PGS";
+  s.iterations = o.iterations;
+  s.tolerance = o.tolerance;
+  s.jacobian = o.jacobian == mjJAC_DENSE ? "dense" : o.jacobian == mjJAC_SPARSE ? "sparse" : "auto";
+  s.collision = o.collision == mjCOL_ALL    ? "all"
+                : o.collision == mjCOL_PAIR ? "predefined"
+                                            : "dynamic";
+  s.cone = o.cone == mjCONE_PYRAMIDAL ? "pyramidal" : "elliptic";
+  return s;
 }
 
 }  // namespace ruda

@@ -19,7 +19,9 @@
 //
 // Everything else is MuJoCo's own step: mj_step's stages, MuJoCo's Euler integrator (joint
 // damping implicit), its contacts, solver and options. MuJoCo's actuator law is not applied
-// (the actuators declare the command and the limits). Sensors are not computed.
+// (the actuators declare the command and the limits). Sensors are not computed. The solver
+// starts where the servos' commands would take their joints (ServoParameters::warm_start):
+// the same problem, solved to the same optimum in about half MuJoCo's Newton iterations.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -35,11 +37,26 @@ struct ServoWorkspace {
   std::vector<int> row;         // (kServos) each servo's friction row in the current step
   std::vector<int> row_of_dof;  // (nv) scratch for finding them
   long backdriven_steps = 0;    // steps ending with a joint past its velocity limit
+  long steps = 0;               // steps made
+  long solver_iterations = 0;   // the constraint solver's iterations over them
 };
 
 // how far past its velocity limit (a fraction of it) a joint may end a step before the step
 // counts as back-driven: the servo's soft row reaches 99.9 % of its command, not all of it
 inline constexpr double kVelocityLimitSlack = 0.01;
+
+// what decides the servo step's cost and rounding, as summary.json records it: the warm start
+// (servo.h) and the model's solver options
+struct ServoSolverSettings {
+  bool warm_start = true;
+  const char* solver = "";  // Newton, CG or PGS
+  int iterations = 0;       // the solver's most per step
+  double tolerance = 0;
+  const char* jacobian = "";   // dense, sparse or auto
+  const char* collision = "";  // all, predefined or dynamic (contact_pairs.h)
+  const char* cone = "";       // pyramidal or elliptic
+};
+ServoSolverSettings servo_solver_settings(const mjModel* m, const ServoParameters& servo);
 
 // one step of d with ctrl holding the servos' velocity commands; afterwards d->actuator_force
 // holds the force each servo exerted during the step (N·m, within its effort limits). raises

@@ -3,7 +3,8 @@
      from the study in models/README.md. Legs are numbered 0..5 clockwise from the front right. -->
 <mujoco model="hexapod">
   <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>
-  <option timestep="0.005" integrator="Euler" solver="Newton" iterations="50" tolerance="1e-8"/>
+  <option timestep="0.005" integrator="Euler" solver="Newton" iterations="50" tolerance="1e-8"
+          collision="predefined" jacobian="sparse"/>
   <size nconmax="64" njmax="384"/>
 
   <custom>
@@ -58,16 +59,16 @@
       <body name="coxa_0" pos="0.093 -0.053 0" euler="0 0 -0.7864">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="6.158e-06 5.830e-06 5.830e-06"/>
         <joint name="hip_0" class="hip"/>
-        <geom class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <geom name="coxa_0_box" class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
         <body name="femur_0" pos="0.056 0 0">
           <inertial pos="0.0405 0 0" mass="0.1872" diaginertia="3.154e-05 1.896e-04 1.972e-04"/>
           <joint name="knee_0" class="knee"/>
-          <geom class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
+          <geom name="femur_0_box" class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
           <geom class="visual" type="box" size="0.05175 0.0212 0.01425" pos="0.0405 0 0"/>
           <body name="tibia_0" pos="0.081 0 0">
             <inertial pos="0.039 0 -0.03195" mass="0.0911" fullinertia="1.668e-04 1.605e-04 2.741e-05 0 9.703e-06 0"/>
             <joint name="ankle_0" class="ankle"/>
-            <geom class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
+            <geom name="tibia_0_box" class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
             <geom name="foot_0" class="foot" pos="0.039 0 -0.11095"/>
           </body>
         </body>
@@ -75,16 +76,16 @@
       <body name="coxa_1" pos="0 -0.075 0" euler="0 0 -1.5708">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="6.158e-06 5.830e-06 5.830e-06"/>
         <joint name="hip_1" class="hip"/>
-        <geom class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <geom name="coxa_1_box" class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
         <body name="femur_1" pos="0.056 0 0">
           <inertial pos="0.0405 0 0" mass="0.1872" diaginertia="3.154e-05 1.896e-04 1.972e-04"/>
           <joint name="knee_1" class="knee"/>
-          <geom class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
+          <geom name="femur_1_box" class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
           <geom class="visual" type="box" size="0.05175 0.0212 0.01425" pos="0.0405 0 0"/>
           <body name="tibia_1" pos="0.081 0 0">
             <inertial pos="0.039 0 -0.03195" mass="0.0911" fullinertia="1.668e-04 1.605e-04 2.741e-05 0 9.703e-06 0"/>
             <joint name="ankle_1" class="ankle"/>
-            <geom class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
+            <geom name="tibia_1_box" class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
             <geom name="foot_1" class="foot" pos="0.039 0 -0.11095"/>
           </body>
         </body>
@@ -92,16 +93,16 @@
       <body name="coxa_2" pos="-0.093 -0.053 0" euler="0 0 -2.3562">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="6.158e-06 5.830e-06 5.830e-06"/>
         <joint name="hip_2" class="hip"/>
-        <geom class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <geom name="coxa_2_box" class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
         <body name="femur_2" pos="0.056 0 0">
           <inertial pos="0.0405 0 0" mass="0.1872" diaginertia="3.154e-05 1.896e-04 1.972e-04"/>
           <joint name="knee_2" class="knee"/>
-          <geom class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
+          <geom name="femur_2_box" class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
           <geom class="visual" type="box" size="0.05175 0.0212 0.01425" pos="0.0405 0 0"/>
           <body name="tibia_2" pos="0.081 0 0">
             <inertial pos="0.039 0 -0.03195" mass="0.0911" fullinertia="1.668e-04 1.605e-04 2.741e-05 0 9.703e-06 0"/>
             <joint name="ankle_2" class="ankle"/>
-            <geom class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
+            <geom name="tibia_2_box" class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
             <geom name="foot_2" class="foot" pos="0.039 0 -0.11095"/>
           </body>
         </body>
@@ -109,16 +110,16 @@
       <body name="coxa_3" pos="-0.093 0.053 0" euler="0 0 2.3516">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="6.158e-06 5.830e-06 5.830e-06"/>
         <joint name="hip_3" class="hip"/>
-        <geom class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <geom name="coxa_3_box" class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
         <body name="femur_3" pos="0.056 0 0">
           <inertial pos="0.0405 0 0" mass="0.1872" diaginertia="3.154e-05 1.896e-04 1.972e-04"/>
           <joint name="knee_3" class="knee"/>
-          <geom class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
+          <geom name="femur_3_box" class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
           <geom class="visual" type="box" size="0.05175 0.0212 0.01425" pos="0.0405 0 0"/>
           <body name="tibia_3" pos="0.081 0 0">
             <inertial pos="0.039 0 -0.03195" mass="0.0911" fullinertia="1.668e-04 1.605e-04 2.741e-05 0 9.703e-06 0"/>
             <joint name="ankle_3" class="ankle"/>
-            <geom class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
+            <geom name="tibia_3_box" class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
             <geom name="foot_3" class="foot" pos="0.039 0 -0.11095"/>
           </body>
         </body>
@@ -126,16 +127,16 @@
       <body name="coxa_4" pos="0 0.075 0" euler="0 0 1.5708">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="6.158e-06 5.830e-06 5.830e-06"/>
         <joint name="hip_4" class="hip"/>
-        <geom class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <geom name="coxa_4_box" class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
         <body name="femur_4" pos="0.056 0 0">
           <inertial pos="0.0405 0 0" mass="0.1872" diaginertia="3.154e-05 1.896e-04 1.972e-04"/>
           <joint name="knee_4" class="knee"/>
-          <geom class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
+          <geom name="femur_4_box" class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
           <geom class="visual" type="box" size="0.05175 0.0212 0.01425" pos="0.0405 0 0"/>
           <body name="tibia_4" pos="0.081 0 0">
             <inertial pos="0.039 0 -0.03195" mass="0.0911" fullinertia="1.668e-04 1.605e-04 2.741e-05 0 9.703e-06 0"/>
             <joint name="ankle_4" class="ankle"/>
-            <geom class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
+            <geom name="tibia_4_box" class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
             <geom name="foot_4" class="foot" pos="0.039 0 -0.11095"/>
           </body>
         </body>
@@ -143,22 +144,43 @@
       <body name="coxa_5" pos="0.093 0.053 0" euler="0 0 0.7854">
         <inertial pos="0.028 0 0" mass="0.0199" diaginertia="6.158e-06 5.830e-06 5.830e-06"/>
         <joint name="hip_5" class="hip"/>
-        <geom class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
+        <geom name="coxa_5_box" class="limb" type="box" size="0.0305 0.0205 0.0205" pos="0.028 0 0"/>
         <body name="femur_5" pos="0.056 0 0">
           <inertial pos="0.0405 0 0" mass="0.1872" diaginertia="3.154e-05 1.896e-04 1.972e-04"/>
           <joint name="knee_5" class="knee"/>
-          <geom class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
+          <geom name="femur_5_box" class="limb" type="box" size="0.04175 0.0212 0.01425" pos="0.0405 0 0"/>
           <geom class="visual" type="box" size="0.05175 0.0212 0.01425" pos="0.0405 0 0"/>
           <body name="tibia_5" pos="0.081 0 0">
             <inertial pos="0.039 0 -0.03195" mass="0.0911" fullinertia="1.668e-04 1.605e-04 2.741e-05 0 9.703e-06 0"/>
             <joint name="ankle_5" class="ankle"/>
-            <geom class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
+            <geom name="tibia_5_box" class="limb" type="box" size="0.013 0.013 0.079" pos="0.039 0 -0.03195"/>
             <geom name="foot_5" class="foot" pos="0.039 0 -0.11095"/>
           </body>
         </body>
       </body>
     </body>
   </worldbody>
+
+  <!-- the contacts the geoms' contype and conaffinity describe (each robot geom with the floor),
+       listed as predefined pairs so that mj_collision skips its broad phase (collision=
+       "predefined" above; engine/contact_pairs.h checks that the list and the geoms agree).
+       MuJoCo's default pair parameters are what these geoms mix to: friction 1 1 0.005 0.0001
+       0.0001, condim 3, solref 0.02 1, solimp 0.9 0.95 0.001 0.5 2, margin and gap 0 -->
+  <contact>
+    <pair geom1="floor" geom2="torso"/>
+    <pair geom1="floor" geom2="coxa_0_box"/> <pair geom1="floor" geom2="femur_0_box"/>
+    <pair geom1="floor" geom2="tibia_0_box"/> <pair geom1="floor" geom2="foot_0"/>
+    <pair geom1="floor" geom2="coxa_1_box"/> <pair geom1="floor" geom2="femur_1_box"/>
+    <pair geom1="floor" geom2="tibia_1_box"/> <pair geom1="floor" geom2="foot_1"/>
+    <pair geom1="floor" geom2="coxa_2_box"/> <pair geom1="floor" geom2="femur_2_box"/>
+    <pair geom1="floor" geom2="tibia_2_box"/> <pair geom1="floor" geom2="foot_2"/>
+    <pair geom1="floor" geom2="coxa_3_box"/> <pair geom1="floor" geom2="femur_3_box"/>
+    <pair geom1="floor" geom2="tibia_3_box"/> <pair geom1="floor" geom2="foot_3"/>
+    <pair geom1="floor" geom2="coxa_4_box"/> <pair geom1="floor" geom2="femur_4_box"/>
+    <pair geom1="floor" geom2="tibia_4_box"/> <pair geom1="floor" geom2="foot_4"/>
+    <pair geom1="floor" geom2="coxa_5_box"/> <pair geom1="floor" geom2="femur_5_box"/>
+    <pair geom1="floor" geom2="tibia_5_box"/> <pair geom1="floor" geom2="foot_5"/>
+  </contact>
 
   <actuator>
     <velocity name="hip_0" joint="hip_0"/>

@@ -12,10 +12,12 @@ add_executable(engine_tests
   engine/genome_file_test.cc
   engine/mpi/mpi_messages_test.cc
   engine/mujoco_model_test.cc
+  engine/contact_pairs_test.cc
   engine/contact_rule_test.cc
   engine/orientation_test.cc
   engine/replay_test.cc
   engine/result_queue_test.cc
+  engine/servo_accuracy_test.cc
   engine/servo_test.cc
   engine/util/atomic_file_test.cc
   engine/util/child_process_test.cc
@@ -26,7 +28,7 @@ add_executable(engine_tests
   engine/util/text_quoting_test.cc
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(engine_tests PRIVATE ruda_engine ruda_mpi Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(engine_tests PRIVATE ruda_engine ruda_mpi ruda_bench Eigen3::Eigen GTest::gtest_main)
 # timeouts sized for the lab's servo, whose solver makes an episode about 3x the position
 # servo's (README "Speed"), and for the sanitizer builds, 2-3x slower again
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
@@ -157,8 +159,13 @@ ruda_cli_test(cli.run_seed_past_64_bits 2 "ruda: error: --seed: a seed is an int
               ${RUDA_BIN} run --task forward --variant hc --iterations 1 --seed 18446744073709551616)
 ruda_cli_test(cli.eval_random_runs 0 "\"valid\": 3"
               ${RUDA_BIN} eval --random 3 --threads 2 --summary)
-ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\""
+ruda_cli_test(cli.bench_json 0 "\"contacts_per_step\".*\"evals_per_s\".*\"mj_step_steps_per_s\".*\"ratio_to_mj_step\".*\"solver_iterations_per_step\".*\"steps_per_s\".*\"threads\": 2.*\"timestep\""
               ${RUDA_BIN} bench --threads 2 --seconds 0.2 --json)
+# the servo's accuracy, the same controllers on the same model twice: where they end agrees
+ruda_cli_test(cli.bench_servo_against_itself 0 "\"final_x\": 0.0,.*\"final_y\": 0.0,.*\"final_yaw\": 0.0,.*\"mean_duty\": 0.0"
+              ${RUDA_BIN} bench --servo --controllers 4 --threads 2 --against ${CMAKE_SOURCE_DIR}/models/hexapod.xml --json)
+ruda_cli_test(cli.bench_against_needs_servo 1 "ruda: error: --against, --genomes and --run are for --servo"
+              ${RUDA_BIN} bench --against ${CMAKE_SOURCE_DIR}/models/hexapod.xml)
 # 600 rows: 450 trained and 150 validated, at 24 182 784 and 8 189 952 operations a row (the
 # counts ProductsCountTheirOperations checks by hand)
 ruda_cli_test(cli.bench_encoder_json 0 "\"machine_gemm_gflop_per_s\".*\"rows\": 600.*\"share_of_gemm_rate\".*\"training_gflop\": 10.8822528.*\"validation_gflop\": 1.2284928"

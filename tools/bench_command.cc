@@ -1,4 +1,5 @@
-// ruda bench: engine throughput against bare stepping, and the timestep convergence study.
+// ruda bench: engine throughput against bare stepping, the timestep convergence study, the
+// servo's accuracy, and the QD loop's, the encoder's, rendering's and MPI's costs.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,10 +9,13 @@
 
 #include "engine/bench/convergence.h"
 #include "engine/bench/mpi_bench.h"
+#include "engine/bench/servo_accuracy.h"
 #include "engine/bench/throughput.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
+#include "engine/servo.h"
 #include "engine/util/progress.h"
+#include "engine/util/quantiles.h"
 #include "tasks/render/render_benchmark.h"
 #include "tasks/run/encoder_benchmark.h"
 #include "tasks/run/qd_benchmark.h"
@@ -34,6 +38,8 @@ struct BenchOptions {
   int epochs = 5;
   int batch = 20000;
   bool render = false;
+  bool servo = false;                                        // --servo: the servo's accuracy
+  std::string against, genome_file, run, select = "top:20";  // --servo's controllers
   bool mpi = false, mpi_round = false;
   std::vector<int> ranks = {1, 2, 3};
   int rounds = 3;
@@ -61,7 +67,13 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
                         {"threads", r.threads},
                         {"timestep", r.timestep},
                         {"contacts_per_step", r.contacts_per_step},
+                        {"solver_iterations_per_step", r.solver_iterations},
+                        {"mj_step_steps_per_s", r.mj_step_steps_per_s},
+                        {"mj_step_contacts_per_step", r.mj_step_contacts_per_step},
+                        {"mj_step_solver_iterations_per_step", r.mj_step_solver_iterations},
+                        {"ratio_to_mj_step", r.ratio_to_mj_step()},
                         {"bare_steps_per_s", r.bare_steps_per_s},
+                        {"bare_solver_iterations_per_step", r.bare_solver_iterations},
                         {"bare_contacts_per_step", r.bare_contacts_per_step},
                         {"ratio_to_bare", r.ratio()},
                         {"neutral_steps_per_s", r.neutral_steps_per_s},
@@ -69,6 +81,7 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
                         {"neutral_ratio_to_bare", r.neutral_ratio()},
                         {"rounds", r.rounds},
                         {"testspeed_steps_per_s", r.testspeed_steps_per_s},
+                        {"humanoid_testspeed_steps_per_s", r.humanoid_testspeed_steps_per_s},
                         {"evaluations", r.evaluations},
                         {"mujoco_version", mujoco_version()},
                         {"machine", machine_description()}};
@@ -77,20 +90,26 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
   }
   std::printf("model            %s (timestep %g s)\n", o.model.c_str(), r.timestep);
   std::printf("threads          %d (%s)\n", r.threads, machine_description().c_str());
-  std::printf("engine           %.0f steps/s  %.1f evaluations/s  %.2f contacts/step\n",
-              r.steps_per_s, r.evals_per_s, r.contacts_per_step);
-  std::printf("bare servo step  %.0f steps/s  %.2f contacts/step\n", r.bare_steps_per_s,
-              r.bare_contacts_per_step);
+  std::printf(
+      "engine           %.0f steps/s  %.1f evaluations/s  %.2f contacts/step  %.2f solver "
+      "iterations/step\n",
+      r.steps_per_s, r.evals_per_s, r.contacts_per_step, r.solver_iterations);
+  std::printf("bare mj_step     %.0f steps/s  %.2f contacts/step  %.2f solver iterations/step\n",
+              r.mj_step_steps_per_s, r.mj_step_contacts_per_step, r.mj_step_solver_iterations);
+  std::printf("bare servo step  %.0f steps/s  %.2f contacts/step  %.2f solver iterations/step\n",
+              r.bare_steps_per_s, r.bare_contacts_per_step, r.bare_solver_iterations);
   if (o.testspeed) {
     std::printf("mujoco-testspeed %.0f mj_step/s  (%s 20000 %d; no flush-to-zero)\n",
                 r.testspeed_steps_per_s, o.model.c_str(), r.threads);
+    std::printf("mujoco-testspeed %.0f mj_step/s  on MuJoCo's humanoid (%s)\n",
+                r.humanoid_testspeed_steps_per_s, kHumanoidModel);
   }
   std::printf("engine, neutral  %.0f steps/s  %.2f contacts/step (the bare loop's workload)\n",
               r.neutral_steps_per_s, r.neutral_contacts_per_step);
   std::printf(
-      "ratio            %.3f random / bare, %.3f neutral / bare (medians of %d alternating "
-      "rounds, %ld random evaluations)\n",
-      r.ratio(), r.neutral_ratio(), r.rounds, r.evaluations);
+      "ratio            %.3f engine / bare mj_step; %.3f random / bare servo step, %.3f neutral / "
+      "bare servo step (medians of %d alternating rounds, %ld random evaluations)\n",
+      r.ratio_to_mj_step(), r.ratio(), r.neutral_ratio(), r.rounds, r.evaluations);
   return 0;
 }
 
@@ -237,9 +256,11 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
   std::printf("  %6s  %10s  %8s  %14s  %s\n", "cores", "one run", "serial", "150 runs",
               "(runs at once x cores each)");
   for (const ScalingRow& row : project_scaling(r, kScalingCores)) {
-    std::printf("  %6d  %8.1f h  %6.1f %%  %10.1f days  (%d x %d)\n", row.cores, row.run_s / 3600,
-                100 * row.serial_share, row.protocol_s / 86400, row.runs_at_once,
-                row.cores_per_run);
+    // the protocol in days, or in hours when it takes less than two days
+    const bool days = row.protocol_s >= 2 * 86400;
+    std::printf("  %6d  %8.2f h  %6.1f %%  %10.1f %-4s  (%d x %d)\n", row.cores, row.run_s / 3600,
+                100 * row.serial_share, row.protocol_s / (days ? 86400 : 3600), days ? "days" : "h",
+                row.runs_at_once, row.cores_per_run);
   }
   return 0;
 }
@@ -323,6 +344,99 @@ int run_render(const BenchOptions& o, const mjModel* m) {
   return 0;
 }
 
+// the servo's figures, written once for the JSON and the table: key, label, printf format,
+// the table's scale (100 for a share shown in %), the value
+struct ServoFigure {
+  const char* key;
+  const char* label;
+  const char* format;
+  double scale;
+  double (*value)(const ServoAccuracy&);
+};
+const ServoFigure kServoFigures[] = {
+    {"max_force", "largest force (N·m)", "%.4f", 1,
+     [](const ServoAccuracy& a) { return a.max_force; }},
+    {"max_command", "largest command (rad/s)", "%.4f", 1,
+     [](const ServoAccuracy& a) { return a.max_command; }},
+    {"unsaturated_share", "servo-steps within the effort", "%.2f %%", 100,
+     [](const ServoAccuracy& a) { return a.unsaturated_share; }},
+    {"tracking_mean", "tracking error, mean (rad/s)", "%.2e", 1,
+     [](const ServoAccuracy& a) { return a.tracking_mean; }},
+    {"tracking_p99", "tracking error, 99th percentile", "%.2e", 1,
+     [](const ServoAccuracy& a) { return a.tracking_p99; }},
+    {"tracking_max", "tracking error, largest", "%.2e", 1,
+     [](const ServoAccuracy& a) { return a.tracking_max; }},
+    {"backdriven_share", "steps with a joint back-driven past 5 rad/s", "%.2f %%", 100,
+     [](const ServoAccuracy& a) { return a.backdriven_share; }},
+    {"max_joint_speed", "largest joint speed (rad/s)", "%.3f", 1,
+     [](const ServoAccuracy& a) { return a.max_joint_speed; }},
+    {"solver_iterations_per_step", "solver iterations per step", "%.2f", 1,
+     [](const ServoAccuracy& a) { return a.solver_iterations; }},
+    {"steps_per_s", "steps/s", "%.0f", 1, [](const ServoAccuracy& a) { return a.steps_per_s; }},
+    {"final_x_median", "final x, median (m)", "%.3f", 1,
+     [](const ServoAccuracy& a) { return median(a.final_x); }},
+    {"mean_duty_median", "mean duty factor, median", "%.3f", 1,
+     [](const ServoAccuracy& a) { return median(a.mean_duty); }},
+};
+
+// where the episodes end, compared between the two models by KS
+const std::pair<const char*, std::vector<double> ServoAccuracy::*> kServoEnds[] = {
+    {"final_x", &ServoAccuracy::final_x},
+    {"final_y", &ServoAccuracy::final_y},
+    {"final_yaw", &ServoAccuracy::final_yaw},
+    {"mean_duty", &ServoAccuracy::mean_duty}};
+
+// the servo's accuracy on the controllers, on --model and, with --against, on another model
+int run_servo(const BenchOptions& o) {
+  const Controllers c =
+      load_controllers(o.run, o.select, o.genome_file, o.controllers, o.seed, o.model);
+  // each controller's tracking errors are kept for their quantile: 4 bytes a servo-step
+  check_batch_fits(static_cast<long long>(c.genomes.size()), 700 * kServos * 12, "--controllers");
+  std::vector<std::string> models = {c.model};
+  if (!o.against.empty()) models.push_back(o.against);
+  std::vector<ServoAccuracy> rows;
+  for (const auto& path : models) {
+    ModelPtr m = load_model(path);
+    rows.push_back(measure_servo_accuracy(m.get(), c.genomes, o.threads));
+  }
+  std::vector<double> ks;
+  if (rows.size() > 1) {
+    for (const auto& [key, field] : kServoEnds)
+      ks.push_back(ks_statistic(rows[0].*field, rows[1].*field));
+  }
+  if (o.json) {
+    nlohmann::json j = {{"controllers", c.source}, {"episodes", rows[0].episodes}};
+    const char* names[] = {"model", "against"};
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      nlohmann::json figures = {{"file", models[i]}, {"steps", rows[i].steps}};
+      for (const auto& f : kServoFigures) figures[f.key] = f.value(rows[i]);
+      j[names[i]] = figures;
+    }
+    for (std::size_t k = 0; k < ks.size(); ++k) j["ks"][kServoEnds[k].first] = ks[k];
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("servo accuracy on %s (%ld episodes)\n| |", c.source.c_str(), rows[0].episodes);
+  for (const auto& m : models) std::printf(" %s |", m.c_str());
+  std::printf("\n|---|%s\n", rows.size() > 1 ? "---|---|" : "---|");
+  for (const auto& f : kServoFigures) {
+    std::printf("| %s |", f.label);
+    for (const auto& r : rows) {
+      std::printf(" ");
+      std::printf(f.format, f.scale * f.value(r));
+      std::printf(" |");
+    }
+    std::printf("\n");
+  }
+  if (!ks.empty()) {
+    std::printf("KS, the same controllers on the two models:");
+    for (std::size_t k = 0; k < ks.size(); ++k)
+      std::printf("%s %s %.3f", k ? "," : "", kServoEnds[k].first, ks[k]);
+    std::printf("\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 CommandAction add_bench_command(CLI::App& app) {
@@ -339,7 +453,8 @@ CommandAction add_bench_command(CLI::App& app) {
       ->check(seed_check())
       ->capture_default_str();
   sub->add_flag("--testspeed", o->testspeed,
-                "also run mujoco-testspeed (libmujoco-samples) on the model in every round");
+                "also run mujoco-testspeed (libmujoco-samples) on the model and on MuJoCo's "
+                "humanoid in every round");
   sub->add_flag("--qd", o->qd,
                 "measure archive insertion, refill and auto-encoder training at --archive-size");
   sub->add_flag("--encoder", o->encoder,
@@ -366,9 +481,19 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_option("--clip-runs", o->clip_runs, "clips timed in the --render benchmark")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  sub->add_flag("--servo", o->servo,
+                "the servo's accuracy (limits, tracking, back-driving, solver iterations) on "
+                "--controllers random controllers, --genomes FILE or --run DIR's --select "
+                "elites; --against MODEL runs them on a second model too and compares where they "
+                "end (KS)");
+  sub->add_option("--against", o->against, "with --servo: a second model file to compare with");
+  sub->add_option("--genomes", o->genome_file, "with --servo: controllers from a genome file");
+  sub->add_option("--run", o->run, "with --servo: elites of a finished run (on its model)");
+  sub->add_option("--select", o->select, "with --servo --run: which elites (as ruda render)")
+      ->capture_default_str();
   sub->add_flag("--convergence", o->convergence,
                 "run the timestep convergence study instead of the throughput benchmark");
-  sub->add_option("--controllers", o->controllers, "random controllers in the study")
+  sub->add_option("--controllers", o->controllers, "random controllers in the study and in --servo")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   sub->add_option("--timesteps", o->timesteps, "timesteps to compare (s)")
@@ -397,6 +522,9 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_flag("--mpi-round", o->mpi_round)->group("");
   add_mpi_timeout_option(sub);
   return [o] {
+    if (!o->servo && (!o->against.empty() || !o->genome_file.empty() || !o->run.empty())) {
+      throw std::invalid_argument("--against, --genomes and --run are for --servo");
+    }
     if (o->episode_seconds < 3 && !o->mpi && !o->mpi_round) {
       throw std::runtime_error("--episode-seconds is for --mpi only");
     }
@@ -411,6 +539,7 @@ CommandAction add_bench_command(CLI::App& app) {
     if (o->qd) return run_qd(*o, m.get());
     if (o->encoder) return run_encoder(*o);
     if (o->render) return run_render(*o, m.get());
+    if (o->servo) return run_servo(*o);
     return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());
   };
 }

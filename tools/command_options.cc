@@ -5,9 +5,14 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/genome_file.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
+#include "engine/random_genomes.h"
 #include "engine/util/number_format.h"
+#include "tasks/run/elite_selection.h"
+#include "tasks/run/run_config.h"
+#include "tasks/run/run_folder.h"
 #include "tools/commands.h"
 
 namespace ruda {
@@ -65,6 +70,31 @@ void add_mpi_timeout_option(CLI::App* sub) {
       },
       "under MPI: seconds a worker holding genomes may stay silent before the job ends "
       "(default 120)");
+}
+
+Controllers load_controllers(const std::string& run, const std::string& select,
+                             const std::string& genome_file, long long random, std::uint64_t seed,
+                             const std::string& model) {
+  Controllers c;
+  c.model = model;
+  if (!run.empty()) {
+    RunConfig config;
+    read_config_file(run + "/config.json", config);
+    const ArchiveRecords archive = read_archive_folder(run);
+    for (std::size_t row :
+         select_elites(parse_elite_selection(select), archive, config.task_kind(), seed)) {
+      c.genomes.push_back(archive.elites[row].genome);
+    }
+    c.source = "elites " + select + " of " + run;
+    c.model = config.model.empty() ? default_model_path() : config.model;
+  } else if (!genome_file.empty()) {
+    c.genomes = read_genome_file(genome_file);
+    c.source = genome_file;
+  } else {
+    c.genomes = random_genomes(seed, static_cast<std::size_t>(random));
+    c.source = std::to_string(random) + " random controllers, seed " + std::to_string(seed);
+  }
+  return c;
 }
 
 }  // namespace ruda

@@ -2,7 +2,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/util/genome.h"
 
 namespace ruda {
 
@@ -36,6 +41,18 @@ CLI::Validator seed_check();
 // refuses, before any work, a batch of n items of bytes_each that would take more than half this
 // machine's memory (std::invalid_argument naming the option, the need and the memory)
 void check_batch_fits(long long n, std::size_t bytes_each, const std::string& option);
+
+// the controllers a command runs and the model they belong to: the elites `select` picks (as
+// ruda render's --select) from a finished run, on the run's own model; or a genome file's; or
+// `random` random ones from `seed`; those two on `model`. throws naming what is wrong
+struct Controllers {
+  std::vector<Genome> genomes;
+  std::string source;  // in words, for reports
+  std::string model;   // the model file they run on
+};
+Controllers load_controllers(const std::string& run, const std::string& select,
+                             const std::string& genome_file, long long random, std::uint64_t seed,
+                             const std::string& model);
 
 // --mpi-timeout S: how long a silent MPI worker holding genomes is waited for (mpi_session.h)
 void add_mpi_timeout_option(CLI::App* sub);

@@ -6,17 +6,12 @@
 
 #include "engine/controller.h"
 #include "engine/evaluation.h"
-#include "engine/genome_file.h"
 #include "engine/mujoco_model.h"
-#include "engine/random_genomes.h"
 #include "engine/render/offscreen_renderer.h"
 #include "engine/util/output_folder.h"
 #include "engine/util/progress.h"
 #include "tasks/compare/compare_report.h"
 #include "tasks/render/side_by_side.h"
-#include "tasks/run/elite_selection.h"
-#include "tasks/run/run_config.h"
-#include "tasks/run/run_folder.h"
 #include "tools/commands.h"
 
 namespace ruda {
@@ -55,26 +50,11 @@ int run_compare(CompareCommandOptions& o) {
   check_output_folder(dir, o.force);
 
   // load the controllers and the model they belong to
-  std::vector<Genome> genomes;
-  std::string source, model_path = o.model;
-  if (!o.run.empty()) {
-    RunConfig config;
-    read_config_file((fs::path(o.run) / "config.json").string(), config);
-    const ArchiveRecords archive = read_archive_folder(o.run);
-    for (std::size_t row :
-         select_elites(parse_elite_selection(o.select), archive, config.task_kind(), o.seed)) {
-      genomes.push_back(archive.elites[row].genome);
-    }
-    source = "elites " + o.select + " of " + o.run;
-    model_path = config.model.empty() ? default_model_path() : config.model;
-  } else if (!o.genome_file.empty()) {
-    genomes = read_genome_file(o.genome_file);
-    source = o.genome_file;
-  } else {
-    genomes = random_genomes(o.seed, o.random);
-    source = std::to_string(o.random) + " random controllers, seed " + std::to_string(o.seed);
-  }
-  ModelPtr model = load_model(model_path);
+  const Controllers controllers =
+      load_controllers(o.run, o.select, o.genome_file, o.random, o.seed, o.model);
+  const std::vector<Genome>& genomes = controllers.genomes;
+  const std::string& source = controllers.source;
+  ModelPtr model = load_model(controllers.model);
   if (static_cast<std::size_t>(o.videos) > genomes.size()) {
     throw std::invalid_argument("--video " + std::to_string(o.videos) +
                                 " asks for more clips than the " + std::to_string(genomes.size()) +

@@ -12,7 +12,9 @@
 
 #include "engine/batch_evaluator.h"
 #include "engine/controller.h"
+#include "engine/episode.h"
 #include "engine/float_mode.h"
+#include "engine/mujoco_simulator.h"
 #include "engine/random_genomes.h"
 #include "engine/servo_step.h"
 #include "engine/util/child_process.h"
@@ -27,38 +29,73 @@ using Clock = std::chrono::steady_clock;
 struct BareRound {
   double steps_per_s;
   double contacts_per_step;
+  double solver_iterations_per_step;
 };
 
-// what `mujoco-testspeed MODEL steps threads` does, with the engine's physics step (servo_step:
-// testspeed's mj_step would integrate the servos' stiff velocity actuators explicitly and
-// diverge): each thread resets its own data once and steps it `steps` times
-BareRound bare_round(const mjModel* m, const ServoParameters& servo, std::vector<DataPtr>& data,
+// what `mujoco-testspeed MODEL steps threads` does: each thread resets its own data once and
+// steps it `steps` times with testspeed's control noise (0.01 times a rough standard normal),
+// no controller, no recording, in the engine's floating-point mode (float_mode.h), which
+// testspeed lacks. servo: the engine's physics step (servo_step.h); otherwise plain mj_step,
+// which applies the model's velocity actuators and friction loss as MuJoCo does
+BareRound bare_round(const mjModel* m, const ServoParameters* servo, std::vector<DataPtr>& data,
                      long steps, std::uint64_t seed) {
   const int threads = static_cast<int>(data.size());
-  std::vector<long> contacts(threads, 0);
+  std::vector<long> contacts(threads, 0), iterations(threads, 0);
   auto t0 = Clock::now();
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     mjData* d = data[t].get();
-    FlushSubnormals float_mode;  // the engine's mode, for a like-for-like comparison
+    FlushSubnormals float_mode;
     mj_resetData(m, d);
     ServoWorkspace workspace;
     std::mt19937_64 gen(mix_seed(seed + t));
-    long ncon = 0;
+    long ncon = 0, iters = 0;
     for (long s = 0; s < steps; ++s) {
-      // testspeed's default control noise: 0.01 times a rough standard normal (here rad/s)
       for (int u = 0; u < m->nu; ++u) d->ctrl[u] = 0.01 * (unit_double(gen()) - 0.5) * 3.46;
-      servo_step(m, d, servo, workspace);
+      if (servo) {
+        servo_step(m, d, *servo, workspace);
+      } else {
+        mj_step(m, d);
+      }
       ncon += d->ncon;
+      iters += d->solver_iter;
     }
     contacts[t] = ncon;
+    iterations[t] = iters;
   }
   double wall = seconds_since(t0);
   double total = static_cast<double>(steps) * threads;
-  long ncon = 0;
-  for (long c : contacts) ncon += c;
-  return {total / wall, ncon / total};
+  long ncon = 0, iters = 0;
+  for (int t = 0; t < threads; ++t) {
+    ncon += contacts[t];
+    iters += iterations[t];
+  }
+  return {total / wall, ncon / total, iters / total};
+}
+
+// the constraint solver's iterations per physics step of the engine's episodes on genomes
+// (untimed: the count is the same whatever the timing)
+double engine_solver_iterations(const mjModel* m, std::vector<DataPtr>& data,
+                                const std::vector<Genome>& genomes) {
+  const EpisodePlan plan = make_episode_plan(m);
+  const int threads = static_cast<int>(data.size());
+  std::vector<long> steps(threads, 0), iterations(threads, 0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const int t = omp_get_thread_num();
+    FlushSubnormals float_mode;
+    MujocoSimulator sim(m, plan, data[t].get());
+    run_episode(sim, plan, genomes[i], static_cast<std::int64_t>(i));
+    steps[t] += sim.servo().steps;
+    iterations[t] += sim.servo().solver_iterations;
+  }
+  long total_steps = 0, total_iterations = 0;
+  for (int t = 0; t < threads; ++t) {
+    total_steps += steps[t];
+    total_iterations += iterations[t];
+  }
+  return total_steps ? static_cast<double>(total_iterations) / total_steps : 0;
 }
 
 struct EvalRound {
@@ -116,14 +153,22 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
   const int per_round = 16 * rep.threads;
   const long bare_steps = 20000;
   const std::vector<Genome> neutral(per_round, Genome(kGenomeSize, 0.0));
-  std::vector<double> eval_rates, step_rates, neutral_rates, bare_rates, bare_contacts, testspeed;
+  std::vector<double> eval_rates, step_rates, neutral_rates, bare_rates, bare_contacts, testspeed,
+      humanoid, mj_step_rates, mj_step_contacts;
+  double bare_iterations = 0, mj_step_iterations = 0;
   double eval_contacts = 0, neutral_contacts = 0;
   long eval_steps = 0, neutral_steps = 0;
   auto start = Clock::now();
   for (int round = 0; round < 3 || seconds_since(start) < seconds; ++round) {
-    BareRound b = bare_round(m, servo, data, bare_steps, seed + round);
+    BareRound b = bare_round(m, &servo, data, bare_steps, seed + round);
     bare_rates.push_back(b.steps_per_s);
     bare_contacts.push_back(b.contacts_per_step);
+    bare_iterations += b.solver_iterations_per_step;
+
+    BareRound p = bare_round(m, nullptr, data, bare_steps, seed + round);
+    mj_step_rates.push_back(p.steps_per_s);
+    mj_step_contacts.push_back(p.contacts_per_step);
+    mj_step_iterations += p.solver_iterations_per_step;
 
     EvalRound e = eval_round(evaluator, random_genomes(mix_seed(seed) + round, per_round));
     eval_rates.push_back(e.evals_per_s);
@@ -139,6 +184,7 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
 
     if (!testspeed_model.empty()) {
       testspeed.push_back(run_mujoco_testspeed(testspeed_model, bare_steps, rep.threads));
+      humanoid.push_back(run_mujoco_testspeed(kHumanoidModel, bare_steps, rep.threads));
     }
 
     rep.rounds = round + 1;
@@ -151,7 +197,15 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
   rep.neutral_contacts_per_step = neutral_steps ? neutral_contacts / neutral_steps : 0;
   rep.bare_steps_per_s = median(bare_rates);
   rep.bare_contacts_per_step = median(bare_contacts);
+  rep.bare_solver_iterations = bare_iterations / rep.rounds;
+  rep.mj_step_steps_per_s = median(mj_step_rates);
+  rep.mj_step_contacts_per_step = median(mj_step_contacts);
+  rep.mj_step_solver_iterations = mj_step_iterations / rep.rounds;
   rep.testspeed_steps_per_s = testspeed.empty() ? 0 : median(testspeed);
+  rep.humanoid_testspeed_steps_per_s = humanoid.empty() ? 0 : median(humanoid);
+  // the first round's random controllers again, counting the solver's iterations
+  rep.solver_iterations =
+      engine_solver_iterations(m, data, random_genomes(mix_seed(seed), per_round));
   return rep;
 }
 

@@ -20,6 +20,15 @@ struct ThroughputReport {
   double steps_per_s = 0;
   double evals_per_s = 0;
   double contacts_per_step = 0;
+  double solver_iterations = 0;  // the constraint solver's, per physics step (first round)
+
+  // bare mj_step of the same model, as mujoco-testspeed steps it: each thread resets its own
+  // mjData, then steps it 20000 times with testspeed's control noise, in the engine's
+  // floating-point mode. The model's velocity actuators and friction loss as MuJoCo applies them:
+  // not the servo, the cost of MuJoCo's own step of this robot
+  double mj_step_steps_per_s = 0;
+  double mj_step_contacts_per_step = 0;
+  double mj_step_solver_iterations = 0;
 
   // bare stepping as mujoco-testspeed does it, with the engine's physics step (servo_step.h):
   // each thread resets its own mjData, then steps it 20000 times with small velocity commands
@@ -27,6 +36,7 @@ struct ThroughputReport {
   // (float_mode.h), which testspeed lacks
   double bare_steps_per_s = 0;
   double bare_contacts_per_step = 0;
+  double bare_solver_iterations = 0;
 
   // the engine on the bare loop's workload: neutral controllers (the robot stands, as in the
   // bare loop), so the ratio to bare stepping isolates the engine's own overhead
@@ -37,17 +47,27 @@ struct ThroughputReport {
   // or not installed): MuJoCo's own mj_step, which lacks the engine's floating-point mode and
   // applies the model's velocity actuators explicitly (a reference for mj_step's cost only)
   double testspeed_steps_per_s = 0;
+  // the same on MuJoCo's own humanoid (kHumanoidModel, from libmujoco-samples; 0 when absent):
+  // a yardstick of this machine's MuJoCo, measured in the same rounds
+  double humanoid_testspeed_steps_per_s = 0;
 
+  // the engine against bare mj_step: what the servo, the controller and the recording cost
+  double ratio_to_mj_step() const {
+    return mj_step_steps_per_s > 0 ? steps_per_s / mj_step_steps_per_s : 0;
+  }
   double ratio() const { return bare_steps_per_s > 0 ? steps_per_s / bare_steps_per_s : 0; }
   double neutral_ratio() const {
     return bare_steps_per_s > 0 ? neutral_steps_per_s / bare_steps_per_s : 0;
   }
 };
 
-// alternates rounds of bare stepping, of random and of neutral batch evaluation (the same
-// number of mj_step calls each)
+// MuJoCo's humanoid as Debian's libmujoco-samples installs it
+inline constexpr const char* kHumanoidModel = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+
+// alternates rounds of bare mj_step, bare servo steps, random and neutral batch evaluation
 // for about `seconds` in all, at least 3 rounds of each; progress gets the fraction done
-// testspeed_model: when not empty, also runs mujoco-testspeed on that file in every round
+// testspeed_model: when not empty, also runs mujoco-testspeed on that file and on the humanoid
+// in every round
 ThroughputReport measure_throughput(const mjModel* m, int threads, double seconds,
                                     std::uint64_t seed, const std::string& testspeed_model = "",
                                     const std::function<void(double)>& progress = {});

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/contact_pairs.h"
 #include "engine/contact_rule.h"
 #include "engine/dart/dart_backend.h"
 #include "engine/hexapod.h"
@@ -302,7 +303,11 @@ int check_bodies_and_joints(const mjModel* m) {
   if (m->ntendon) throw untranslatable("tendons (" + std::to_string(m->ntendon) + ")");
   if (m->neq) throw untranslatable("equality constraints (" + std::to_string(m->neq) + ")");
   if (m->nmocap) throw untranslatable("mocap bodies");
-  if (m->npair || m->nexclude) throw untranslatable("explicit contact pairs or exclusions");
+  if (m->nexclude) throw untranslatable("contact exclusions");
+  // pairs only where they restate the geoms' contype/conaffinity, which the translation reads
+  if (m->npair && m->opt.collision != mjCOL_PAIR)
+    throw untranslatable("explicit contact pairs beside the dynamic ones");
+  check_pairs_restate_geoms(m);
   int roots = 0, root_body = -1;
   for (int b = 1; b < m->nbody; ++b) {
     const std::string body = "body '" + name_of(m, mjOBJ_BODY, b) + "'";

@@ -16,7 +16,10 @@ std::string build_summary() {
     if (built) parts += std::string(parts.empty() ? "" : " ") + name;
   }
   return "ruda " + b.version + " (" + b.arch + ", " + b.compiler + ", " + b.build_type +
-         "; parts: " + (parts.empty() ? "none" : parts) + ")\nflags: " + b.flags;
+         "; parts: " + (parts.empty() ? "none" : parts) + ")\nflags: " + b.flags +
+         "\nservo step: MuJoCo's friction-loss rows aimed at each servo's command, the solver "
+         "started at the commands; solver options from the model (a run's summary.json records "
+         "them)";
 }
 
 }  // namespace ruda

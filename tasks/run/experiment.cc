@@ -15,6 +15,7 @@
 #include "engine/mpi/make_evaluator.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/random_genomes.h"
+#include "engine/servo_step.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/build_info.h"
 #include "engine/util/file_read.h"
@@ -45,6 +46,16 @@ nlohmann::json build_json() {
           {"compiler", b.compiler}, {"build_type", b.build_type},
           {"mpi", b.mpi},           {"render", b.render},
           {"dart", b.dart}};
+}
+
+// what decides the MuJoCo servo step's cost and rounding (servo_step.h); a DART run's servo is
+// DART's own Joint::SERVO
+nlohmann::json servo_solver_json(const mjModel* m) {
+  const ServoSolverSettings s = servo_solver_settings(m, find_servo(m, find_hexapod_layout(m)));
+  return {{"engine", "mujoco"},       {"warm_start", s.warm_start ? "commands" : "MuJoCo's"},
+          {"solver", s.solver},       {"iterations", s.iterations},
+          {"tolerance", s.tolerance}, {"jacobian", s.jacobian},
+          {"collision", s.collision}, {"cone", s.cone}};
 }
 
 // what resume keeps of progress.csv, its first `bytes`, checked before anything is cut: a
@@ -375,6 +386,8 @@ void Experiment::finish() {
       {"robot",
        {{"revision", kRobotRevision},
         {"leg_joint_signs", find_hexapod_layout(model_.get()).joint_sign}}},
+      {"servo", config_.engine == "dart" ? nlohmann::json{{"engine", "dart"}}
+                                         : servo_solver_json(model_.get())},
       {"build", build_json()},
       {"qd_metrics", qd_metrics_json(qd_task_.kind,
                                      archive_qd_metrics(qd_task_.kind, loop_->archive().elites()))},

@@ -100,10 +100,12 @@ TEST(MujocoModelTest, HexapodHasTheRobotsMassesAndJoints) {
 
 TEST(MujocoModelTest, ModelWithoutALegIsAnErrorNamingIt) {
   std::string xml = read_hexapod_xml();
-  const std::string foot = "name=\"foot_3\"";
-  ASSERT_NE(xml.find(foot), std::string::npos);
-  xml.replace(xml.find(foot), foot.size(), "name=\"toe_3\"");
-  ASSERT_EQ(xml.find(foot), std::string::npos);  // the model names it once
+  // the geom and its contact pair renamed
+  for (const std::string foot : {"name=\"foot_3\"", "geom2=\"foot_3\""}) {
+    ASSERT_NE(xml.find(foot), std::string::npos);
+    xml.replace(xml.find(foot), foot.size(), foot.substr(0, foot.find('"') + 1) + "toe_3\"");
+    ASSERT_EQ(xml.find(foot), std::string::npos);  // the model names it once
+  }
   ModelPtr m = load_model_from_string(xml);
   EXPECT_EQ(testing::error_message<MujocoError>([&] { find_hexapod_layout(m.get()); }),
             "model has no geom named 'foot_3'");

@@ -194,6 +194,13 @@ TEST(DartBackendTest, WhatCannotBeTranslatedIsAnErrorNamingIt) {
     </worldbody></mujoco>)");
   EXPECT_NE(error_of(mesh_like.get()).find("more than one body attached to the world"),
             std::string::npos);
+  // contact pairs: only those that restate the geoms' contacts (the hexapod's translate)
+  ModelPtr extra_pair = load_model_from_string(R"(
+    <mujoco><worldbody><geom name="ground" type="plane" size="1 1 0.1"/>
+      <body name="a"><freejoint/><geom name="a" type="box" size="0.1 0.1 0.1"/></body>
+    </worldbody><contact><pair geom1="ground" geom2="a"/></contact></mujoco>)");
+  EXPECT_NE(error_of(extra_pair.get()).find("explicit contact pairs beside the dynamic ones"),
+            std::string::npos);
   EXPECT_NE(error_of(hexapod_model(), {0, "fcl"}).find("does not support this model's capsules"),
             std::string::npos);
   EXPECT_NE(error_of(hexapod_model(), {0, "havok"}).find("unknown collision detector 'havok'"),

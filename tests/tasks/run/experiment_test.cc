@@ -74,6 +74,11 @@ TEST(ExperimentTest, EveryVariantOnEveryTaskRunsEndToEnd) {
       EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 7);
       const bool relevance = std::string(variant) == "ruda" || std::string(variant) == "rmes";
       EXPECT_EQ(summary["buffer_size"].get<int>() > 0, relevance);
+      // what the servo step's solve was: the model's options and the warm start
+      EXPECT_EQ(summary["servo"]["warm_start"], "commands");
+      EXPECT_EQ(summary["servo"]["solver"], "Newton");
+      EXPECT_EQ(summary["servo"]["collision"], "predefined");
+      EXPECT_EQ(summary["servo"]["jacobian"], "sparse");
       fs::remove_all(dir);
     }
   }
