@@ -15,7 +15,6 @@
 #include "engine/mujoco_model.h"
 #include "engine/servo.h"
 #include "engine/util/progress.h"
-#include "engine/util/quantiles.h"
 #include "tasks/render/render_benchmark.h"
 #include "tasks/run/encoder_benchmark.h"
 #include "tasks/run/qd_benchmark.h"
@@ -344,95 +343,22 @@ int run_render(const BenchOptions& o, const mjModel* m) {
   return 0;
 }
 
-// the servo's figures, written once for the JSON and the table: key, label, printf format,
-// the table's scale (100 for a share shown in %), the value
-struct ServoFigure {
-  const char* key;
-  const char* label;
-  const char* format;
-  double scale;
-  double (*value)(const ServoAccuracy&);
-};
-const ServoFigure kServoFigures[] = {
-    {"max_force", "largest force (N·m)", "%.4f", 1,
-     [](const ServoAccuracy& a) { return a.max_force; }},
-    {"max_command", "largest command (rad/s)", "%.4f", 1,
-     [](const ServoAccuracy& a) { return a.max_command; }},
-    {"unsaturated_share", "servo-steps within the effort", "%.2f %%", 100,
-     [](const ServoAccuracy& a) { return a.unsaturated_share; }},
-    {"tracking_mean", "tracking error, mean (rad/s)", "%.2e", 1,
-     [](const ServoAccuracy& a) { return a.tracking_mean; }},
-    {"tracking_p99", "tracking error, 99th percentile", "%.2e", 1,
-     [](const ServoAccuracy& a) { return a.tracking_p99; }},
-    {"tracking_max", "tracking error, largest", "%.2e", 1,
-     [](const ServoAccuracy& a) { return a.tracking_max; }},
-    {"backdriven_share", "steps with a joint back-driven past 5 rad/s", "%.2f %%", 100,
-     [](const ServoAccuracy& a) { return a.backdriven_share; }},
-    {"max_joint_speed", "largest joint speed (rad/s)", "%.3f", 1,
-     [](const ServoAccuracy& a) { return a.max_joint_speed; }},
-    {"solver_iterations_per_step", "solver iterations per step", "%.2f", 1,
-     [](const ServoAccuracy& a) { return a.solver_iterations; }},
-    {"steps_per_s", "steps/s", "%.0f", 1, [](const ServoAccuracy& a) { return a.steps_per_s; }},
-    {"final_x_median", "final x, median (m)", "%.3f", 1,
-     [](const ServoAccuracy& a) { return median(a.final_x); }},
-    {"mean_duty_median", "mean duty factor, median", "%.3f", 1,
-     [](const ServoAccuracy& a) { return median(a.mean_duty); }},
-};
-
-// where the episodes end, compared between the two models by KS
-const std::pair<const char*, std::vector<double> ServoAccuracy::*> kServoEnds[] = {
-    {"final_x", &ServoAccuracy::final_x},
-    {"final_y", &ServoAccuracy::final_y},
-    {"final_yaw", &ServoAccuracy::final_yaw},
-    {"mean_duty", &ServoAccuracy::mean_duty}};
-
 // the servo's accuracy on the controllers, on --model and, with --against, on another model
 int run_servo(const BenchOptions& o) {
   const Controllers c =
       load_controllers(o.run, o.select, o.genome_file, o.controllers, o.seed, o.model);
   // each controller's tracking errors are kept for their quantile: 4 bytes a servo-step
   check_batch_fits(static_cast<long long>(c.genomes.size()), 700 * kServos * 12, "--controllers");
-  std::vector<std::string> models = {c.model};
-  if (!o.against.empty()) models.push_back(o.against);
-  std::vector<ServoAccuracy> rows;
-  for (const auto& path : models) {
+  ServoComparison comparison{c.source, {c.model}, {}};
+  if (!o.against.empty()) comparison.models.push_back(o.against);
+  for (const auto& path : comparison.models) {
     ModelPtr m = load_model(path);
-    rows.push_back(measure_servo_accuracy(m.get(), c.genomes, o.threads));
-  }
-  std::vector<double> ks;
-  if (rows.size() > 1) {
-    for (const auto& [key, field] : kServoEnds)
-      ks.push_back(ks_statistic(rows[0].*field, rows[1].*field));
+    comparison.rows.push_back(measure_servo_accuracy(m.get(), c.genomes, o.threads));
   }
   if (o.json) {
-    nlohmann::json j = {{"controllers", c.source}, {"episodes", rows[0].episodes}};
-    const char* names[] = {"model", "against"};
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      nlohmann::json figures = {{"file", models[i]}, {"steps", rows[i].steps}};
-      for (const auto& f : kServoFigures) figures[f.key] = f.value(rows[i]);
-      j[names[i]] = figures;
-    }
-    for (std::size_t k = 0; k < ks.size(); ++k) j["ks"][kServoEnds[k].first] = ks[k];
-    std::cout << j.dump(2) << "\n";
-    return 0;
-  }
-  std::printf("servo accuracy on %s (%ld episodes)\n| |", c.source.c_str(), rows[0].episodes);
-  for (const auto& m : models) std::printf(" %s |", m.c_str());
-  std::printf("\n|---|%s\n", rows.size() > 1 ? "---|---|" : "---|");
-  for (const auto& f : kServoFigures) {
-    std::printf("| %s |", f.label);
-    for (const auto& r : rows) {
-      std::printf(" ");
-      std::printf(f.format, f.scale * f.value(r));
-      std::printf(" |");
-    }
-    std::printf("\n");
-  }
-  if (!ks.empty()) {
-    std::printf("KS, the same controllers on the two models:");
-    for (std::size_t k = 0; k < ks.size(); ++k)
-      std::printf("%s %s %.3f", k ? "," : "", kServoEnds[k].first, ks[k]);
-    std::printf("\n");
+    std::cout << nlohmann::json(comparison).dump(2) << "\n";
+  } else {
+    std::cout << servo_comparison_table(comparison);
   }
   return 0;
 }

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Sets everything up on a fresh Debian bookworm machine, builds, and runs a small real
-# experiment: RUDA on the moving-forward task for 100 iterations (about ten minutes on 2 cores),
+# experiment: RUDA on the moving-forward task for 100 iterations (about two minutes on 2 cores),
 # then renders its best behaviour to video and writes the explorer's page of the run. Prints
 # where its results are, the explorer page last.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-tools/setup.sh
+tools/setup.sh --quickstart
 
 out="results/quickstart-$(date +%Y%m%d-%H%M%S)"
 echo "quickstart: RUDA on moving forward, 100 iterations of 128 evaluations"

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
+#include "engine/bench/convergence.h"
 #include "engine/episode.h"
 #include "engine/float_mode.h"
 #include "engine/mujoco_model.h"
@@ -69,6 +71,65 @@ class WatchedSimulator final : public EpisodeSimulator {
   EpisodeServo& out_;
 };
 
+// the servo's figures, written once for the JSON and the table: key, label, printf format,
+// the table's scale (100 for a share shown in %), the value
+struct ServoFigure {
+  const char* key;
+  const char* label;
+  const char* format;
+  double scale;
+  double (*value)(const ServoAccuracy&);
+};
+const ServoFigure kServoFigures[] = {
+    {"max_force", "largest force (N·m)", "%.4f", 1,
+     [](const ServoAccuracy& a) { return a.max_force; }},
+    {"max_command", "largest command (rad/s)", "%.4f", 1,
+     [](const ServoAccuracy& a) { return a.max_command; }},
+    {"unsaturated_share", "servo-steps within the effort", "%.2f %%", 100,
+     [](const ServoAccuracy& a) { return a.unsaturated_share; }},
+    {"tracking_mean", "tracking error, mean (rad/s)", "%.2e", 1,
+     [](const ServoAccuracy& a) { return a.tracking_mean; }},
+    {"tracking_p99", "tracking error, 99th percentile", "%.2e", 1,
+     [](const ServoAccuracy& a) { return a.tracking_p99; }},
+    {"tracking_max", "tracking error, largest", "%.2e", 1,
+     [](const ServoAccuracy& a) { return a.tracking_max; }},
+    {"backdriven_share", "steps with a joint back-driven past 5 rad/s", "%.2f %%", 100,
+     [](const ServoAccuracy& a) { return a.backdriven_share; }},
+    {"max_joint_speed", "largest joint speed (rad/s)", "%.3f", 1,
+     [](const ServoAccuracy& a) { return a.max_joint_speed; }},
+    {"solver_iterations_per_step", "solver iterations per step", "%.2f", 1,
+     [](const ServoAccuracy& a) { return a.solver_iterations; }},
+    {"steps_per_s", "steps/s", "%.0f", 1, [](const ServoAccuracy& a) { return a.steps_per_s; }},
+    {"final_x_median", "final x, median (m)", "%.3f", 1,
+     [](const ServoAccuracy& a) { return median(a.final_x); }},
+    {"mean_duty_median", "mean duty factor, median", "%.3f", 1,
+     [](const ServoAccuracy& a) { return median(a.mean_duty); }},
+};
+
+// where the episodes end, compared between the two models by KS
+const std::pair<const char*, std::vector<double> ServoAccuracy::*> kServoEnds[] = {
+    {"final_x", &ServoAccuracy::final_x},
+    {"final_y", &ServoAccuracy::final_y},
+    {"final_yaw", &ServoAccuracy::final_yaw},
+    {"mean_duty", &ServoAccuracy::mean_duty}};
+
+// the KS statistics of where the episodes end, first row against second (none for one row)
+std::vector<double> ends_ks(const ServoComparison& c) {
+  std::vector<double> ks;
+  if (c.rows.size() < 2) return ks;
+  for (const auto& [key, field] : kServoEnds)
+    ks.push_back(ks_statistic(c.rows[0].*field, c.rows[1].*field));
+  return ks;
+}
+
+// printf into a string
+template <typename... Args>
+std::string formatted(const char* format, Args... args) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, format, args...);
+  return buffer;
+}
+
 }  // namespace
 
 ServoAccuracy measure_servo_accuracy(const mjModel* m, const std::vector<Genome>& genomes,
@@ -125,6 +186,51 @@ ServoAccuracy measure_servo_accuracy(const mjModel* m, const std::vector<Genome>
   a.solver_iterations = a.steps ? static_cast<double>(solver_iterations) / a.steps : 0;
   a.steps_per_s = a.steps / std::max(wall, 1e-9);
   return a;
+}
+
+void to_json(nlohmann::json& j, const ServoComparison& c) {
+  j = {{"controllers", c.controllers}, {"episodes", c.rows.empty() ? 0 : c.rows[0].episodes}};
+  const char* names[] = {"model", "against"};
+  for (std::size_t i = 0; i < c.rows.size() && i < 2; ++i) {
+    nlohmann::json figures = {{"file", c.models[i]}, {"steps", c.rows[i].steps}};
+    for (const auto& f : kServoFigures) figures[f.key] = f.value(c.rows[i]);
+    j[names[i]] = figures;
+  }
+  const std::vector<double> ks = ends_ks(c);
+  for (std::size_t k = 0; k < ks.size(); ++k) j["ks"][kServoEnds[k].first] = ks[k];
+}
+
+std::string servo_comparison_table(const ServoComparison& c) {
+  std::string t = "servo accuracy on ";
+  t += c.controllers;
+  t += formatted(" (%ld episodes)\n| |", c.rows.empty() ? 0L : c.rows[0].episodes);
+  for (const auto& m : c.models) {
+    t += " ";
+    t += m;
+    t += " |";
+  }
+  t += "\n|---|";
+  for (std::size_t i = 0; i < c.models.size(); ++i) t += "---|";
+  t += "\n";
+  for (const auto& f : kServoFigures) {
+    t += "| ";
+    t += f.label;
+    t += " |";
+    for (const auto& r : c.rows) {
+      t += " ";
+      t += formatted(f.format, f.scale * f.value(r));
+      t += " |";
+    }
+    t += "\n";
+  }
+  const std::vector<double> ks = ends_ks(c);
+  if (!ks.empty()) {
+    t += "KS, the same controllers on the two models:";
+    for (std::size_t k = 0; k < ks.size(); ++k)
+      t += formatted("%s %s %.3f", k ? "," : "", kServoEnds[k].first, ks[k]);
+    t += "\n";
+  }
+  return t;
 }
 
 }  // namespace ruda

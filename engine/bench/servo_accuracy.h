@@ -6,6 +6,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "engine/util/genome.h"
@@ -35,5 +37,17 @@ struct ServoAccuracy {
 // do not depend on the thread count
 ServoAccuracy measure_servo_accuracy(const mjModel* m, const std::vector<Genome>& genomes,
                                      int threads);
+
+// the same controllers on one model or more: the first model's figures beside the others', and
+// where the episodes end compared by KS (first against second)
+struct ServoComparison {
+  std::string controllers;          // in words
+  std::vector<std::string> models;  // model files, one per row
+  std::vector<ServoAccuracy> rows;
+};
+// {"controllers", "episodes", "model": {...}, "against": {...}, "ks": {...}}
+void to_json(nlohmann::json& j, const ServoComparison& c);
+// a Markdown table, a column per model, and the KS line
+std::string servo_comparison_table(const ServoComparison& c);
 
 }  // namespace ruda
