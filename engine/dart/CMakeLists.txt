@@ -14,8 +14,8 @@ target_link_libraries(ruda_dart_client PUBLIC ruda_engine)
 if(RUDA_DART_BUILT)
   target_sources(ruda_dart_client PRIVATE dart_loader.cc)
   target_link_libraries(ruda_dart_client PUBLIC ${CMAKE_DL_LIBS})
-  add_library(ruda_dart MODULE dart_model.cc ../servo.cc ../hexapod.cc ../contact_rule.cc
-                               ../contact_pairs.cc)
+  add_library(ruda_dart MODULE dart_model.cc dart_simulator.cc dart_translation.cc ../servo.cc
+                               ../hexapod.cc ../contact_rule.cc ../contact_pairs.cc)
   target_compile_options(ruda_dart PRIVATE -march=x86-64 -mtune=generic -fvisibility=hidden
                                            -fvisibility-inlines-hidden)
   target_compile_definitions(ruda_dart PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
