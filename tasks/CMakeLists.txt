@@ -69,7 +69,6 @@ foreach(asset CSS:explorer.css CHARTS_JS:charts.js RUN_HTML:run.html RUN_JS:run.
 endforeach()
 configure_file(explore/page_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/explore_page_assets.cc @ONLY)
 add_library(ruda_explore STATIC
-  explore/csv_table.cc
   explore/descriptor_projection.cc
   explore/explorer.cc
   explore/js_literal.cc

@@ -363,6 +363,105 @@ int run_servo(const BenchOptions& o) {
   return 0;
 }
 
+// the options of the QD, encoder and render benchmarks
+void add_cost_options(CLI::App* sub, BenchOptions& o) {
+  sub->add_flag("--qd", o.qd,
+                "measure archive insertion, refill and auto-encoder training at --archive-size");
+  sub->add_flag("--encoder", o.encoder,
+                "profile the auto-encoder's training on --rows random rows for --epochs epochs "
+                "(tools/torch_autoencoder_epoch.py times PyTorch on the same work)");
+  sub->add_option("--rows", o.rows, "rows the --encoder benchmark trains on")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
+  sub->add_option("--epochs", o.epochs, "epochs of the --encoder benchmark")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--batch", o.batch,
+                  "the --encoder benchmark's batch (the run's default: the whole training split)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_option("--archive-size", o.archive_size, "elites in the --qd benchmark's archive")
+      ->check(CLI::Range(100, 100000))
+      ->capture_default_str();
+  sub->add_flag("--render", o.render,
+                "measure offscreen rendering at 640x480 and 1280x720, and a whole 3 s clip");
+  sub->add_option("--frames", o.frames, "frames timed per size in the --render benchmark")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--clip-runs", o.clip_runs, "clips timed in the --render benchmark")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+}
+
+// the options of the servo's accuracy and of the timestep study
+void add_physics_options(CLI::App* sub, BenchOptions& o) {
+  sub->add_flag("--servo", o.servo,
+                "the servo's accuracy (limits, tracking, back-driving, solver iterations) on "
+                "--controllers random controllers, --genomes FILE or --run DIR's --select "
+                "elites; --against MODEL runs them on a second model too and compares where they "
+                "end (KS)");
+  sub->add_option("--against", o.against, "with --servo: a second model file to compare with");
+  sub->add_option("--genomes", o.genome_file, "with --servo: controllers from a genome file");
+  sub->add_option("--run", o.run, "with --servo: elites of a finished run (on its model)");
+  sub->add_option("--select", o.select, "with --servo --run: which elites (as ruda render)")
+      ->capture_default_str();
+  sub->add_flag("--convergence", o.convergence,
+                "run the timestep convergence study instead of the throughput benchmark");
+  sub->add_option("--controllers", o.controllers, "random controllers in the study and in --servo")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_option("--timesteps", o.timesteps, "timesteps to compare (s)")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-5, 0.1))
+      ->capture_default_str();
+  sub->add_option("--reference", o.reference, "reference timestep (s)")
+      ->check(CLI::Range(1e-5, 0.1))
+      ->capture_default_str();
+}
+
+// the options of the MPI benchmark
+void add_mpi_options(CLI::App* sub, BenchOptions& o) {
+  sub->add_flag("--mpi", o.mpi,
+                "evaluations/s locally and under mpirun with --ranks ranks on the same cores, "
+                "and the MPI traffic per evaluation");
+  sub->add_option("--ranks", o.ranks, "MPI ranks to measure with --mpi")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  sub->add_option("--rounds", o.rounds, "alternating rounds of the --mpi benchmark")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  sub->add_option("--episode-seconds", o.episode_seconds,
+                  "with --mpi: episodes cut to this length, local and MPI alike, so that "
+                  "evaluations are cheap enough to expose rank 0's cost per evaluation")
+      ->check(CLI::Range(0.005, 3.0))
+      ->capture_default_str();
+  // one measurement of --mpi, in a process of its own (under mpirun or not)
+  sub->add_flag("--mpi-round", o.mpi_round)->group("");
+  add_mpi_timeout_option(sub);
+}
+
+// the benchmark the options chose
+int run_bench(const BenchOptions& o) {
+  if (!o.servo && (!o.against.empty() || !o.genome_file.empty() || !o.run.empty())) {
+    throw std::invalid_argument("--against, --genomes and --run are for --servo");
+  }
+  if (o.episode_seconds < 3 && !o.mpi && !o.mpi_round) {
+    throw std::runtime_error("--episode-seconds is for --mpi only");
+  }
+  const MpiBenchOptions mpi{o.model, o.threads, o.seconds, o.seed,
+                            o.json,  o.ranks,   o.rounds,  o.episode_seconds};
+  if (o.mpi && !mpi_has_workers()) return run_mpi_bench(mpi);
+  ModelPtr m = load_model(o.model);
+  if (o.mpi_round || o.mpi) return run_mpi_bench_round(mpi, m.get());
+  if (mpi_has_workers()) throw std::runtime_error("under mpirun, ruda bench measures only --mpi");
+  if (o.qd) return run_qd(o, m.get());
+  if (o.encoder) return run_encoder(o);
+  if (o.render) return run_render(o, m.get());
+  if (o.servo) return run_servo(o);
+  return o.convergence ? run_convergence(o, m.get()) : run_throughput(o, m.get());
+}
+
 }  // namespace
 
 CommandAction add_bench_command(CLI::App& app) {
@@ -381,93 +480,10 @@ CommandAction add_bench_command(CLI::App& app) {
   sub->add_flag("--testspeed", o->testspeed,
                 "also run mujoco-testspeed (libmujoco-samples) on the model and on MuJoCo's "
                 "humanoid in every round");
-  sub->add_flag("--qd", o->qd,
-                "measure archive insertion, refill and auto-encoder training at --archive-size");
-  sub->add_flag("--encoder", o->encoder,
-                "profile the auto-encoder's training on --rows random rows for --epochs epochs "
-                "(tools/torch_autoencoder_epoch.py times PyTorch on the same work)");
-  sub->add_option("--rows", o->rows, "rows the --encoder benchmark trains on")
-      ->check(CLI::Range(2, 1000000))
-      ->capture_default_str();
-  sub->add_option("--epochs", o->epochs, "epochs of the --encoder benchmark")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  sub->add_option("--batch", o->batch,
-                  "the --encoder benchmark's batch (the run's default: the whole training split)")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  sub->add_option("--archive-size", o->archive_size, "elites in the --qd benchmark's archive")
-      ->check(CLI::Range(100, 100000))
-      ->capture_default_str();
-  sub->add_flag("--render", o->render,
-                "measure offscreen rendering at 640x480 and 1280x720, and a whole 3 s clip");
-  sub->add_option("--frames", o->frames, "frames timed per size in the --render benchmark")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  sub->add_option("--clip-runs", o->clip_runs, "clips timed in the --render benchmark")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  sub->add_flag("--servo", o->servo,
-                "the servo's accuracy (limits, tracking, back-driving, solver iterations) on "
-                "--controllers random controllers, --genomes FILE or --run DIR's --select "
-                "elites; --against MODEL runs them on a second model too and compares where they "
-                "end (KS)");
-  sub->add_option("--against", o->against, "with --servo: a second model file to compare with");
-  sub->add_option("--genomes", o->genome_file, "with --servo: controllers from a genome file");
-  sub->add_option("--run", o->run, "with --servo: elites of a finished run (on its model)");
-  sub->add_option("--select", o->select, "with --servo --run: which elites (as ruda render)")
-      ->capture_default_str();
-  sub->add_flag("--convergence", o->convergence,
-                "run the timestep convergence study instead of the throughput benchmark");
-  sub->add_option("--controllers", o->controllers, "random controllers in the study and in --servo")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  sub->add_option("--timesteps", o->timesteps, "timesteps to compare (s)")
-      ->delimiter(',')
-      ->check(CLI::Range(1e-5, 0.1))
-      ->capture_default_str();
-  sub->add_option("--reference", o->reference, "reference timestep (s)")
-      ->check(CLI::Range(1e-5, 0.1))
-      ->capture_default_str();
-  sub->add_flag("--mpi", o->mpi,
-                "evaluations/s locally and under mpirun with --ranks ranks on the same cores, "
-                "and the MPI traffic per evaluation");
-  sub->add_option("--ranks", o->ranks, "MPI ranks to measure with --mpi")
-      ->delimiter(',')
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  sub->add_option("--rounds", o->rounds, "alternating rounds of the --mpi benchmark")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  sub->add_option("--episode-seconds", o->episode_seconds,
-                  "with --mpi: episodes cut to this length, local and MPI alike, so that "
-                  "evaluations are cheap enough to expose rank 0's cost per evaluation")
-      ->check(CLI::Range(0.005, 3.0))
-      ->capture_default_str();
-  // one measurement of --mpi, in a process of its own (under mpirun or not)
-  sub->add_flag("--mpi-round", o->mpi_round)->group("");
-  add_mpi_timeout_option(sub);
-  return [o] {
-    if (!o->servo && (!o->against.empty() || !o->genome_file.empty() || !o->run.empty())) {
-      throw std::invalid_argument("--against, --genomes and --run are for --servo");
-    }
-    if (o->episode_seconds < 3 && !o->mpi && !o->mpi_round) {
-      throw std::runtime_error("--episode-seconds is for --mpi only");
-    }
-    const MpiBenchOptions mpi{o->model, o->threads, o->seconds, o->seed,
-                              o->json,  o->ranks,   o->rounds,  o->episode_seconds};
-    if (o->mpi && !mpi_has_workers()) return run_mpi_bench(mpi);
-    ModelPtr m = load_model(o->model);
-    if (o->mpi_round || o->mpi) return run_mpi_bench_round(mpi, m.get());
-    if (mpi_has_workers()) {
-      throw std::runtime_error("under mpirun, ruda bench measures only --mpi");
-    }
-    if (o->qd) return run_qd(*o, m.get());
-    if (o->encoder) return run_encoder(*o);
-    if (o->render) return run_render(*o, m.get());
-    if (o->servo) return run_servo(*o);
-    return o->convergence ? run_convergence(*o, m.get()) : run_throughput(*o, m.get());
-  };
+  add_cost_options(sub, *o);
+  add_physics_options(sub, *o);
+  add_mpi_options(sub, *o);
+  return [o] { return run_bench(*o); };
 }
 
 }  // namespace ruda

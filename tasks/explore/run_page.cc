@@ -10,7 +10,7 @@
 #include "engine/render/offscreen_renderer.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/file_read.h"
-#include "tasks/explore/csv_table.h"
+#include "engine/util/csv_table.h"
 #include "tasks/explore/descriptor_projection.h"
 #include "tasks/explore/js_literal.h"
 #include "tasks/explore/page_assets.h"

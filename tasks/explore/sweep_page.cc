@@ -6,7 +6,7 @@
 
 #include "engine/util/atomic_file.h"
 #include "engine/util/file_read.h"
-#include "tasks/explore/csv_table.h"
+#include "engine/util/csv_table.h"
 #include "tasks/explore/js_literal.h"
 #include "tasks/explore/page_assets.h"
 

@@ -2,7 +2,7 @@
 // someone handed over): RFC 4180 cells, every row as wide as the header.
 #include <cstdlib>
 
-#include "tasks/explore/csv_table.h"
+#include "engine/util/csv_table.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "engine/util/text_quoting.h"
-#include "tasks/explore/csv_table.h"
+#include "engine/util/csv_table.h"
 #include "tasks/explore/descriptor_projection.h"
 #include "tasks/explore/js_literal.h"
 #include "tasks/explore/run_page.h"

@@ -1,4 +1,4 @@
-#include "tasks/explore/csv_table.h"
+#include "engine/util/csv_table.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -101,6 +101,8 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
   return t;
 }
 
-CsvTable read_csv(const std::string& path) { return parse_csv(read_file(path), path); }
+CsvTable read_csv(const std::string& path) {
+  return parse_csv(read_file(path, "", kMaxTextFileBytes), path);
+}
 
 }  // namespace ruda

@@ -23,7 +23,8 @@ struct CsvTable {
 // parses CSV text; throws std::runtime_error naming `source` for a row of the wrong width
 CsvTable parse_csv(const std::string& text, const std::string& source);
 
-// reads and parses path; throws std::runtime_error naming it
+// reads (a text file: kMaxTextFileBytes at most, file_read.h) and parses path; throws
+// std::runtime_error naming it
 CsvTable read_csv(const std::string& path);
 
 }  // namespace ruda
