@@ -192,75 +192,99 @@ void write_archive_folder(const std::string& dir, const Archive& a, const Releva
   write_file_atomically((folder / "index.json").string(), index.dump(2) + "\n");
 }
 
+namespace {
+
+// the archive's arrays as written, each checked to hold a row per elite of its width
+struct ArchiveArrays {
+  NpyArray genomes, descriptors, fitness, pose, pose_initial, duty, orientation, extremes,
+      observations, ids, in_buffer, up_z;
+};
+
+ArchiveArrays read_archive_arrays(const fs::path& folder) {
+  auto load = [&](const std::string& name) {
+    return read_npy((folder / (name + ".npy")).string());
+  };
+  ArchiveArrays a{load("genomes"),
+                  load("descriptors"),
+                  load("fitness"),
+                  load("final_pose"),
+                  load("final_pose_initial"),
+                  load("duty_factor"),
+                  load("body_orientation"),
+                  load("servo_extremes"),
+                  load("observations"),
+                  load("ids"),
+                  load("in_buffer"),
+                  {}};
+  if (!fs::exists(folder / "up_z.npy")) {
+    throw std::runtime_error((folder / "up_z.npy").string() +
+                             " is missing: the run predates robot revision 2 (CHANGELOG.md)");
+  }
+  a.up_z = load("up_z");
+  const std::size_t n = a.genomes.rows();
+  using Field = std::tuple<const char*, const NpyArray*, std::size_t>;  // width 0: any
+  for (const auto& [name, array, width] :
+       std::initializer_list<Field>{{"descriptors", &a.descriptors, 0},
+                                    {"fitness", &a.fitness, 1},
+                                    {"final_pose", &a.pose, 6},
+                                    {"final_pose_initial", &a.pose_initial, 6},
+                                    {"duty_factor", &a.duty, 6},
+                                    {"body_orientation", &a.orientation, 6},
+                                    {"servo_extremes", &a.extremes, 2},
+                                    {"up_z", &a.up_z, 1},
+                                    {"observations", &a.observations, 0},
+                                    {"ids", &a.ids, 1},
+                                    {"in_buffer", &a.in_buffer, 1}}) {
+    if (array->rows() != n || (width && array->row_width() != width)) {
+      throw std::runtime_error((folder / name).string() + ".npy does not match genomes.npy (" +
+                               std::to_string(n) + " rows)");
+    }
+  }
+  return a;
+}
+
+// elite i of the arrays, its features where the archive keeps them
+Individual archive_elite(const ArchiveArrays& a, std::size_t i) {
+  auto row = [i](const NpyArray& array) {
+    const std::size_t w = array.row_width();
+    return std::vector<double>(array.values.begin() + i * w, array.values.begin() + (i + 1) * w);
+  };
+  Individual e;
+  e.genome = row(a.genomes);
+  e.observation = row(a.observations);
+  e.features.resize(kFeatureCount);
+  std::copy_n(a.pose.values.begin() + i * 6, 6, e.features.begin() + kFeatureFinalPose);
+  std::copy_n(a.pose_initial.values.begin() + i * 6, 6,
+              e.features.begin() + kFeatureFinalPoseInitial);
+  std::copy_n(a.duty.values.begin() + i * 6, 6, e.features.begin() + kFeatureDutyFactor);
+  std::copy_n(a.orientation.values.begin() + i * 6, 6,
+              e.features.begin() + kFeatureBodyOrientation);
+  std::copy_n(a.extremes.values.begin() + i * 2, 2, e.features.begin() + kFeatureServoExtremes);
+  e.features[kFeatureUpZ] = a.up_z.values[i];
+  e.fitness = a.fitness.values[i];
+  e.id = static_cast<std::int64_t>(a.ids.values[i]);
+  return e;
+}
+
+}  // namespace
+
 ArchiveRecords read_archive_folder(const std::string& dir) {
-  namespace fs = std::filesystem;
   const fs::path folder = fs::path(dir) / "archive";
   if (!fs::exists(folder / "index.json")) {
     throw std::runtime_error(dir + " has no archive (archive/index.json is missing: the run has " +
                              "not finished, or this is not a run folder)");
   }
-  auto load = [&](const std::string& name) {
-    return read_npy((folder / (name + ".npy")).string());
-  };
-  const NpyArray genomes = load("genomes"), descriptors = load("descriptors"),
-                 fitness = load("fitness"), pose = load("final_pose"),
-                 pose_initial = load("final_pose_initial"), duty = load("duty_factor"),
-                 orientation = load("body_orientation"), extremes = load("servo_extremes"),
-                 observations = load("observations"), ids = load("ids"),
-                 in_buffer = load("in_buffer");
-  if (!fs::exists(folder / "up_z.npy")) {
-    throw std::runtime_error((folder / "up_z.npy").string() +
-                             " is missing: the run predates robot revision 2 (CHANGELOG.md)");
-  }
-  const NpyArray up_z = load("up_z");
-  const std::size_t n = genomes.rows();
-  using Field = std::tuple<const char*, const NpyArray*, std::size_t>;  // width 0: any
-  for (const auto& [name, a, width] :
-       std::initializer_list<Field>{{"descriptors", &descriptors, 0},
-                                    {"fitness", &fitness, 1},
-                                    {"final_pose", &pose, 6},
-                                    {"final_pose_initial", &pose_initial, 6},
-                                    {"duty_factor", &duty, 6},
-                                    {"body_orientation", &orientation, 6},
-                                    {"servo_extremes", &extremes, 2},
-                                    {"up_z", &up_z, 1},
-                                    {"observations", &observations, 0},
-                                    {"ids", &ids, 1},
-                                    {"in_buffer", &in_buffer, 1}}) {
-    if (a->rows() != n || (width && a->row_width() != width)) {
-      throw std::runtime_error((folder / name).string() + ".npy does not match genomes.npy (" +
-                               std::to_string(n) + " rows)");
-    }
-  }
-
+  const ArchiveArrays a = read_archive_arrays(folder);
+  const std::size_t n = a.genomes.rows(), d = a.descriptors.row_width();
   ArchiveRecords r;
-  const std::size_t g = genomes.row_width(), d = descriptors.row_width(),
-                    o = observations.row_width();
   r.descriptors.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(d));
-  auto row = [](const NpyArray& a, std::size_t i, std::size_t w) {
-    return std::vector<double>(a.values.begin() + i * w, a.values.begin() + (i + 1) * w);
-  };
   for (std::size_t i = 0; i < n; ++i) {
-    Individual e;
-    e.genome = row(genomes, i, g);
-    e.observation = row(observations, i, o);
-    e.features.resize(kFeatureCount);
-    std::copy_n(pose.values.begin() + i * 6, 6, e.features.begin() + kFeatureFinalPose);
-    std::copy_n(pose_initial.values.begin() + i * 6, 6,
-                e.features.begin() + kFeatureFinalPoseInitial);
-    std::copy_n(duty.values.begin() + i * 6, 6, e.features.begin() + kFeatureDutyFactor);
-    std::copy_n(orientation.values.begin() + i * 6, 6,
-                e.features.begin() + kFeatureBodyOrientation);
-    std::copy_n(extremes.values.begin() + i * 2, 2, e.features.begin() + kFeatureServoExtremes);
-    e.features[kFeatureUpZ] = up_z.values[i];
-    e.fitness = fitness.values[i];
-    e.id = static_cast<std::int64_t>(ids.values[i]);
-    for (std::size_t k = 0; k < d; ++k) r.descriptors(i, k) = descriptors.values[i * d + k];
-    r.elites.push_back(std::move(e));
-    r.in_buffer.push_back(in_buffer.values[i] != 0);
+    r.elites.push_back(archive_elite(a, i));
+    for (std::size_t k = 0; k < d; ++k) r.descriptors(i, k) = a.descriptors.values[i * d + k];
+    r.in_buffer.push_back(a.in_buffer.values[i] != 0);
   }
   if (fs::exists(folder / "buffer_descriptors.npy")) {
-    const NpyArray b = load("buffer_descriptors");
+    const NpyArray b = read_npy((folder / "buffer_descriptors.npy").string());
     if (b.rows() > 0 && b.row_width() != d) {
       throw std::runtime_error((folder / "buffer_descriptors").string() +
                                ".npy does not match descriptors.npy (" + std::to_string(d) +
