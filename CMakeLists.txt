@@ -23,11 +23,11 @@ endif()
 # contracts a*b+c into one fused multiply-add wherever it likes (its default for C++), so the
 # rounding would depend on the compiler's choices and the ISA: RUDA_FP_CONTRACT=off (default)
 # rounds every product (Eigen's explicit FMA kernels stay); fast is the compiler's default, which
-# ruda used before it had this option (README "Builds" measures both). every target gets the same flags:
+# ruda used before it had this option (docs/builds.md measures both). every target gets the same flags:
 # Eigen's alignment must agree across translation units. AVX-512 is left out unless
 # RUDA_AVX512=ON with an ISA that has it (x86-64-v4, or native on such a CPU): the auto-encoder's
 # products then use 16-wide kernels (faster where the CPU runs them at full width, as Zen 4 and 5
-# and recent Xeons do), and results round differently from the default build (README "Builds")
+# and recent Xeons do), and results round differently from the default build (docs/builds.md)
 set(RUDA_ARCH "x86-64-v3" CACHE STRING "-march for every target: x86-64-v3 (default), native, x86-64, ...")
 option(RUDA_AVX512 "let RUDA_ARCH's AVX-512, if it has any, be used (results round differently)" OFF)
 set(RUDA_FP_CONTRACT "off" CACHE STRING "-ffp-contract: off (default) or fast")
@@ -116,7 +116,7 @@ find_path(CONCURRENTQUEUE_INCLUDE_DIR concurrentqueue/blockingconcurrentqueue.h 
 # are found. Debian's /usr/bin/python3 is preferred to a pyenv one first on PATH (the module must
 # match the interpreter that imports it, and Debian's has numpy and pandas); -DPython_EXECUTABLE=
 # picks another. a module links the static libraries into a shared object, so they are compiled
-# position-independent, but only in builds that have the module (README "Python" measures it)
+# position-independent, but only in builds that have the module (docs/python.md measures it)
 set(RUDA_PYTHON AUTO CACHE STRING "build the Python module: AUTO, ON or OFF")
 set_property(CACHE RUDA_PYTHON PROPERTY STRINGS AUTO ON OFF)
 set(ruda_python_found OFF)

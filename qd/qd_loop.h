@@ -39,7 +39,7 @@ struct LoopConfig {
   std::size_t genome_size = 0;  // genes of a genome: the task's (the hexapod's kGenomeSize)
   int encoder_first_gap = 10;   // encoder updates at 0, 10, 30, 60, ...
   // l rescaled by the bounding-box rule's change at encoder updates: raw latents change scale
-  // at every update; z-scored ones do not, and the runs do not need it (README, QD core)
+  // at every update; z-scored ones do not, and the runs do not need it (docs/qd-core.md)
   bool rescale_threshold_at_encoder_update = true;
   ArchiveConfig archive;
   SizeControlConfig size_control;

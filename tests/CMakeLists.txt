@@ -30,7 +30,7 @@ add_executable(engine_tests
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ruda_engine ruda_mpi ruda_bench Eigen3::Eigen GTest::gtest_main)
 # timeouts sized for the lab's servo, whose solver makes an episode about 3x the position
-# servo's (README "Speed"), and for the sanitizer builds, 2-3x slower again
+# servo's (CHANGELOG.md, 2026-12-24), and for the sanitizer builds, 2-3x slower again
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # rendering: OSMesa, PNG and ffmpeg
@@ -326,7 +326,7 @@ if(RUDA_PYTHON_BUILT)
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-test ${CMAKE_SOURCE_DIR}/python/tests)
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 900 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RUDA_BINARY=$<TARGET_FILE:ruda>;PYTHONDONTWRITEBYTECODE=1")
-  # the README's example, small: it runs and draws its figure
+  # docs/python.md's example, small: it runs and draws its figure
   add_test(NAME python.map_elites_example
            COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/examples/map_elites.py
                    --out ${CMAKE_CURRENT_BINARY_DIR}/map-elites-test --initial 40 --batches 2

@@ -100,7 +100,7 @@ int reproduce(ReproduceOptions o) {
 CommandAction add_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
   SweepOptions& s = o->sweep;
-  // the paper's protocol by default (README "Reproducing the paper" for a reduced scale)
+  // the paper's protocol by default (docs/reproducing.md for a reduced scale)
   s.tasks = {"navigation", "forward", "halfroll"};
   s.variants = {"ruda", "aurora", "rmes", "mes", "hc"};
   s.seeds.resize(10);

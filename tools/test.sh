@@ -18,7 +18,7 @@ tools/setup.sh
 stage "tests (Release)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-# the minimal build: no MPI, no rendering, no DART (README "Builds"); ruda still builds, its
+# the minimal build: no MPI, no rendering, no DART (docs/builds.md); ruda still builds, its
 # suites pass, and the commands that need a missing part refuse with the option to build it
 # (the explorer's browser test runs here too: its pages without videos). ccache gives it the
 # Release build's objects; the kill campaigns, the soak, the Slurm array and the Python module's
@@ -64,7 +64,7 @@ archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | head -n 1)
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 suppressions=$PWD/tests/tsan.supp" \
   OMP_TOOL_LIBRARIES="$archer" \
   ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'ResultQueue|BatchEvaluator|ConvAutoEncoder|QdLoop'
-# the AVX-512 build (README "Builds"), where this CPU has AVX-512: the auto-encoder's products
+# the AVX-512 build (docs/builds.md), where this CPU has AVX-512: the auto-encoder's products
 # take Eigen's 16-wide kernels there, so the suites that hold it to its contracts (the products
 # bit-identical to Eigen's, training and the QD loop identical on any thread count) run on them
 if grep -qw avx512f /proc/cpuinfo; then

@@ -8,7 +8,7 @@
 // model's own actuator law (force = gain ctrl + b0 + b1 q + b2 qdot, clipped to the force range),
 // applied as a joint torque every step. What cannot be translated is an error naming it.
 //
-// What differs, and stays different (see README "DART vs MuJoCo"):
+// What differs, and stays different (see docs/engines.md):
 // - armature: DART 6.12 has none; it is folded into the child body's inertia about the joint
 //   axis, which adds it to the joint's diagonal of the mass matrix (as MuJoCo does) but also
 //   couples it to the parent's rotation about that axis;

@@ -57,7 +57,7 @@ std::shared_ptr<dart::collision::CollisionDetector> make_detector(const std::str
   if (name == "ode") return dart::collision::OdeCollisionDetector::create();
   if (name == "bullet") return dart::collision::BulletCollisionDetector::create();
   if (name == "fcl" || name == "dart") {
-    // measured (README): FCL turns capsules into spheres and planes into thin boxes on the
+    // measured (docs/engines.md): FCL turns capsules into spheres and planes into thin boxes on the
     // wrong axis; DART's own detector handles boxes and spheres only
     if (capsules || plane) {
       throw std::invalid_argument("collision detector '" + name +

@@ -1,6 +1,6 @@
 // What this binary is: its version, the instruction set and flags it was compiled with, and
 // which optional parts it has. Results are reproducible bit for bit within one build; another
-// -march or compiler may round differently (README "Builds").
+// -march or compiler may round differently (docs/builds.md).
 #pragma once
 
 #include <string>

@@ -44,7 +44,7 @@ void shuffle(std::vector<Eigen::Index>& v, Rng& rng) {
 
 // The lab fills its ring with 100 before the first errors instead of waiting for it to fill, so
 // it also stops in the first window - 1 epochs when their mean error is above 100 (an MSE above
-// 18.5 on z-scored features; README "The QD core" says so): ruda waits
+// 18.5 on z-scored features; docs/qd-core.md says so): ruda waits
 bool validation_error_has_risen(const std::vector<double>& ring, int epoch) {
   const auto window = static_cast<int>(ring.size());
   if (epoch + 1 < window) return false;

@@ -35,7 +35,7 @@
 // product's depth the chunk's samples, not a lane's, and no sum over the lanes of their 1.6
 // million weights) add the samples' terms in another order than the lanes did, and the
 // 128 -> 128 convolutions compute with Winograd's F(4, 3) (nn/winograd.h), which rounds
-// differently from their direct products: README "Speed" measures what each changed.
+// differently from their direct products: CHANGELOG.md measures what each changed.
 // train(observations, rng, &profile) says where the time goes.
 #pragma once
 

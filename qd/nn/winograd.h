@@ -10,7 +10,7 @@
 //
 // The same function in exact arithmetic, not in floating point: the sums are taken in another
 // order and the weights are scaled by 1/4, 1/6, 1/12 and 1/24, so the results round
-// differently from the direct correlation (tests bound it; README "Speed" measures what it
+// differently from the direct correlation (tests bound it; CHANGELOG.md measures what it
 // changes in a run). The gradients are those of this computation, the transposed transforms.
 //
 // The correlation: y(o, s) = sum_i sum_j K(o, i, j) x(i, s + j - pad) for s < l_y, with x zero

@@ -131,7 +131,7 @@ ReferenceCase servo_in_the_air(const mjModel* hexapod, double dt, const std::str
   // the hexapod 2 m above the floor: no contact, so what differs is the servo alone. every joint
   // swings between +-6 dt rad, flipping every 0.1 s, by the servo law at every step: commands
   // stay below the velocity limit (at the limit DART 6.12 swaps the servo for its velocity-limit
-  // row: README "Where the engines agree")
+  // row: docs/engines.md "Where the engines agree")
   ModelPtr m = with_timestep(hexapod, dt);
   const EpisodePlan plan = make_episode_plan(m.get());
   m->qpos0[plan.layout.root_qpos + 2] = 2.0;

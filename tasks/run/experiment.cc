@@ -39,7 +39,7 @@ double now_s() {
 // progress.csv's numbers: ten significant digits
 std::string csv_number(double x) { return format_number(x, 10); }
 
-// the binary that made the run: results are bit-identical only within one build (README "Builds")
+// the binary that made the run: results are bit-identical only within one build (docs/builds.md)
 nlohmann::json build_json() {
   const BuildInfo& b = build_info();
   return {{"arch", b.arch},         {"flags", b.flags},

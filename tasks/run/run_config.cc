@@ -238,7 +238,7 @@ LoopConfig RunConfig::loop_config() const {
   c.size_control = {resolved_target(), alpha, refill_period};
   c.mutation = {mutation_eta, mutation_rate, kGenomeLower, kGenomeUpper};
   c.seed = seed;
-  // z-scored descriptors keep their scale through encoder updates (README, QD core)
+  // z-scored descriptors keep their scale through encoder updates (docs/qd-core.md)
   c.rescale_threshold_at_encoder_update = !normalise_descriptors;
   return c;
 }

@@ -66,7 +66,7 @@ struct RunConfig {
   // the auto-encoder's training, by default the lab's (qd/nn/conv_autoencoder.h): the training
   // rows in one batch, up to 10000 epochs, stopped when the validation error's window of 5 has
   // risen, Adam anew at each training, at most 10000 rows an epoch. "patience" with batch 128,
-  // 50 epochs and no reset is ruda's earlier training (README "The QD core")
+  // 50 epochs and no reset is ruda's earlier training (docs/qd-core.md)
   int encoder_batch_size = 20000;
   int encoder_max_epochs = 10000;
   std::string encoder_stopping = "window";  // "window" (the lab's) or "patience"

@@ -162,7 +162,7 @@ std::string slurm_array_script(const SweepPlan& plan, const SlurmOptions& o,
   s << "per_task=" << per_task << "\n";
   s << "threads=" << o.cpus_per_run << "\n";
   if (mpi) {
-    // pmix: ruda's MPI needs it (README "Many machines"); a rank that dies ends the run
+    // pmix: ruda's MPI needs it (docs/clusters.md "Many machines"); a rank that dies ends the run
     s << "launch=(srun --mpi=pmix --kill-on-bad-exit=1 --exact -n " << o.mpi_ranks << " -c "
       << o.cpus_per_run << ")\n";
   } else {
