@@ -173,9 +173,99 @@ int seeds_needed(std::size_t pairs, double threshold) {
   return 0;
 }
 
+namespace {
+
+using RunsByGroup = std::map<std::pair<std::string, std::string>, std::vector<const RunRecord*>>;
+using ClaimValues = std::map<std::tuple<std::string, std::string, std::string>, GroupValues>;
+
+// every group the claim needs, once per (task, metric), into res.groups; those not run into
+// res.missing
+ClaimValues claim_values(const Claim& claim, const RunsByGroup& by_group, ClaimResult& res) {
+  ClaimValues values;
+  for (const auto& task : claim.tasks) {
+    for (const auto& m : claim.metrics) {
+      for (const auto* side : {&claim.greater, &claim.lesser}) {
+        for (const auto& v : *side) {
+          auto it = by_group.find({task, v});
+          if (it == by_group.end()) {
+            const std::string name = task + "/" + v;
+            if (std::find(res.missing.begin(), res.missing.end(), name) == res.missing.end()) {
+              res.missing.push_back(name);
+            }
+            continue;
+          }
+          GroupValues g = group_values(it->second, task, v, m);
+          values[{task, g.metric, v}] = g;
+          res.groups.push_back(std::move(g));
+        }
+      }
+    }
+  }
+  return values;
+}
+
+// one rank-sum test per (task, metric, greater, lesser) pair the values allow, into res.pairs;
+// returns their p-values in order, and the smallest p any pair's sizes can reach in *smallest
+std::vector<double> test_pairs(const Claim& claim, const ClaimValues& values, ClaimResult& res,
+                               double* smallest) {
+  std::vector<double> p;
+  *smallest = 1;
+  for (const auto& task : claim.tasks) {
+    for (const auto& m : claim.metrics) {
+      const std::string id = metric_id(m);
+      for (const auto& a : claim.greater) {
+        for (const auto& b : claim.lesser) {
+          // a pair with a group not run is left out (the claim is then tested in part)
+          const auto ia = values.find({task, id, a}), ib = values.find({task, id, b});
+          if (ia == values.end() || ib == values.end()) continue;
+          const GroupValues &ga = ia->second, &gb = ib->second;
+          PairTest t{task, id, a, b, ga.values.size(), gb.values.size(), ga.median, gb.median};
+          if (ga.values.empty() || gb.values.empty()) {
+            res.missing.push_back(task + "/" + (ga.values.empty() ? a : b) + " (" + id + ")");
+            continue;
+          }
+          const RankSumResult r = wilcoxon_rank_sum(ga.values, gb.values);
+          t.u = r.u;
+          t.p = r.p;
+          t.exact = r.exact;
+          const double half = 0.5 * static_cast<double>(t.n_greater * t.n_lesser);
+          t.direction = r.u > half ? 1 : r.u < half ? -1 : 0;
+          *smallest = std::min(*smallest, smallest_rank_sum_p(t.n_greater, t.n_lesser));
+          p.push_back(r.p);
+          res.pairs.push_back(t);
+        }
+      }
+    }
+  }
+  return p;
+}
+
+// the claim's status from its pairs' Holm-adjusted p-values and directions
+void decide(const Claim& claim, const std::vector<double>& p, double smallest, ClaimResult& res) {
+  const std::vector<double> adjusted = holm_bonferroni(p);
+  bool all_hold = true, contradicted = false;
+  res.p = res.p_adjusted = 0;
+  for (std::size_t k = 0; k < res.pairs.size(); ++k) {
+    PairTest& t = res.pairs[k];
+    t.p_adjusted = adjusted[k];
+    res.p = std::max(res.p, t.p);
+    res.p_adjusted = std::max(res.p_adjusted, t.p_adjusted);
+    const bool significant = t.p_adjusted < claim.threshold;
+    if (t.direction > 0) ++res.agreeing;
+    if (!(significant && t.direction > 0)) all_hold = false;
+    if (significant && t.direction < 0) contradicted = true;
+  }
+  res.reachable_p = std::min(1.0, static_cast<double>(res.pairs.size()) * smallest);
+  res.status = contradicted ? ClaimStatus::kContradicted
+               : all_hold   ? ClaimStatus::kHolds
+                            : ClaimStatus::kNotSignificant;
+}
+
+}  // namespace
+
 std::vector<ClaimResult> check_claims(const std::vector<Claim>& claims,
                                       const std::vector<RunRecord>& runs) {
-  std::map<std::pair<std::string, std::string>, std::vector<const RunRecord*>> by_group;
+  RunsByGroup by_group;
   for (const auto& r : runs) by_group[{r.config.task, r.config.variant}].push_back(&r);
   for (auto& [key, g] : by_group) {
     std::sort(g.begin(), g.end(), [](auto* a, auto* b) { return a->config.seed < b->config.seed; });
@@ -187,79 +277,15 @@ std::vector<ClaimResult> check_claims(const std::vector<Claim>& claims,
     const std::size_t pairs =
         claim.tasks.size() * claim.metrics.size() * claim.greater.size() * claim.lesser.size();
     res.seeds_needed = seeds_needed(pairs, claim.threshold);
-    // every group the claim needs, once per (task, metric)
-    std::map<std::tuple<std::string, std::string, std::string>, GroupValues> values;
-    for (const auto& task : claim.tasks) {
-      for (const auto& m : claim.metrics) {
-        for (const auto* side : {&claim.greater, &claim.lesser}) {
-          for (const auto& v : *side) {
-            auto it = by_group.find({task, v});
-            if (it == by_group.end()) {
-              const std::string name = task + "/" + v;
-              if (std::find(res.missing.begin(), res.missing.end(), name) == res.missing.end()) {
-                res.missing.push_back(name);
-              }
-              continue;
-            }
-            GroupValues g = group_values(it->second, task, v, m);
-            values[{task, g.metric, v}] = g;
-            res.groups.push_back(std::move(g));
-          }
-        }
-      }
-    }
-    std::vector<double> p;
+    const ClaimValues values = claim_values(claim, by_group, res);
     double smallest = 1;
-    for (const auto& task : claim.tasks) {
-      for (const auto& m : claim.metrics) {
-        const std::string id = metric_id(m);
-        for (const auto& a : claim.greater) {
-          for (const auto& b : claim.lesser) {
-            // a pair with a group not run is left out (the claim is then tested in part)
-            const auto ia = values.find({task, id, a}), ib = values.find({task, id, b});
-            if (ia == values.end() || ib == values.end()) continue;
-            const GroupValues &ga = ia->second, &gb = ib->second;
-            PairTest t{task, id, a, b, ga.values.size(), gb.values.size(), ga.median, gb.median};
-            if (ga.values.empty() || gb.values.empty()) {
-              res.missing.push_back(task + "/" + (ga.values.empty() ? a : b) + " (" + id + ")");
-              continue;
-            }
-            const RankSumResult r = wilcoxon_rank_sum(ga.values, gb.values);
-            t.u = r.u;
-            t.p = r.p;
-            t.exact = r.exact;
-            const double half = 0.5 * static_cast<double>(t.n_greater * t.n_lesser);
-            t.direction = r.u > half ? 1 : r.u < half ? -1 : 0;
-            smallest = std::min(smallest, smallest_rank_sum_p(t.n_greater, t.n_lesser));
-            p.push_back(r.p);
-            res.pairs.push_back(t);
-          }
-        }
-      }
-    }
+    const std::vector<double> p = test_pairs(claim, values, res, &smallest);
     res.complete = res.missing.empty();
     if (res.pairs.empty()) {
       res.p = res.p_adjusted = res.reachable_p = kNaN;
-      results.push_back(std::move(res));
-      continue;
+    } else {
+      decide(claim, p, smallest, res);
     }
-    const std::vector<double> adjusted = holm_bonferroni(p);
-    bool all_hold = true, contradicted = false;
-    res.p = res.p_adjusted = 0;
-    for (std::size_t k = 0; k < res.pairs.size(); ++k) {
-      PairTest& t = res.pairs[k];
-      t.p_adjusted = adjusted[k];
-      res.p = std::max(res.p, t.p);
-      res.p_adjusted = std::max(res.p_adjusted, t.p_adjusted);
-      const bool significant = t.p_adjusted < claim.threshold;
-      if (t.direction > 0) ++res.agreeing;
-      if (!(significant && t.direction > 0)) all_hold = false;
-      if (significant && t.direction < 0) contradicted = true;
-    }
-    res.reachable_p = std::min(1.0, static_cast<double>(res.pairs.size()) * smallest);
-    res.status = contradicted ? ClaimStatus::kContradicted
-                 : all_hold   ? ClaimStatus::kHolds
-                              : ClaimStatus::kNotSignificant;
     results.push_back(std::move(res));
   }
   return results;
