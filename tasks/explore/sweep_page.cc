@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/util/atomic_file.h"
-#include "engine/util/file_read.h"
 #include "engine/util/csv_table.h"
+#include "engine/util/file_read.h"
 #include "tasks/explore/js_literal.h"
 #include "tasks/explore/page_assets.h"
 
@@ -95,6 +95,53 @@ std::string text_literal(const fs::path& path) {
   return text ? js_string(*text) : "null";
 }
 
+// a run's row of the sweep page: its group and final scores, from its own files (JSON)
+std::string run_row(const fs::path& run, const std::string& name, const std::string& page,
+                    const std::string& why) {
+  nlohmann::json config = nlohmann::json::object(), summary = nlohmann::json::object();
+  if (auto t = read_file_if_readable((run / "config.json").string()))
+    config = nlohmann::json::parse(*t, nullptr, false);
+  if (auto t = read_file_if_readable((run / "summary.json").string()))
+    summary = nlohmann::json::parse(*t, nullptr, false);
+  auto text = [](const nlohmann::json& j, const char* key) {
+    return j.is_object() && j.contains(key) ? j[key].dump() : std::string("null");
+  };
+  return "{\"name\":" + js_string(name) + ",\"task\":" + text(config, "task") +
+         ",\"variant\":" + text(config, "variant") + ",\"seed\":" + text(config, "seed") +
+         ",\"task_score\":" + text(summary, "task_score") +
+         ",\"container_score\":" + text(summary, "container_score") +
+         ",\"archive_size\":" + text(summary, "archive_size") + ",\"page\":" + js_string(page) +
+         ",\"note\":" + js_string(why) + "}";
+}
+
+// every run folder's page (the finished ones) into out/runs, and their rows as a JS array
+std::string write_run_pages(const fs::path& sweep, const fs::path& out,
+                            const RunPageOptions& run_options, SweepPageReport& report) {
+  const auto runs = sorted_entries(sweep / "runs", [](const fs::directory_entry& e) {
+    return e.is_directory() && fs::exists(e.path() / "config.json");
+  });
+  RunPageOptions options = run_options;
+  options.back_link = "../../index.html";
+  std::string rows = "[";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const fs::path run = sweep / "runs" / runs[k];
+    std::string page, why;
+    if (!fs::exists(run / "summary.json")) {
+      why = "unfinished (no summary.json)";
+    } else if (!fs::exists(run / "archive" / "index.json")) {
+      why = "no archive";
+    } else {
+      RunPageReport r = write_run_page(run.string(), (out / "runs" / runs[k]).string(), options);
+      page = "runs/" + runs[k] + "/index.html";
+      report.runs.push_back(std::move(r));
+    }
+    if (!why.empty()) report.skipped.push_back(runs[k] + ": " + why);
+    if (k) rows += ",\n";
+    rows += run_row(run, runs[k], page, why);
+  }
+  return rows + "]";
+}
+
 }  // namespace
 
 bool is_sweep_folder(const std::string& dir) {
@@ -114,45 +161,7 @@ SweepPageReport write_sweep_page(const std::string& sweep_dir, const std::string
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
   if (ec) throw std::runtime_error("cannot write to " + out_dir);
-
-  // every run folder's page, the finished ones
-  const auto runs = sorted_entries(sweep / "runs", [](const fs::directory_entry& e) {
-    return e.is_directory() && fs::exists(e.path() / "config.json");
-  });
-  RunPageOptions options = run_options;
-  options.back_link = "../../index.html";
-  std::string run_rows = "[";
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const fs::path run = sweep / "runs" / runs[k];
-    std::string page, why;
-    if (!fs::exists(run / "summary.json")) {
-      why = "unfinished (no summary.json)";
-    } else if (!fs::exists(run / "archive" / "index.json")) {
-      why = "no archive";
-    } else {
-      RunPageReport r = write_run_page(run.string(), (out / "runs" / runs[k]).string(), options);
-      page = "runs/" + runs[k] + "/index.html";
-      report.runs.push_back(std::move(r));
-    }
-    if (!why.empty()) report.skipped.push_back(runs[k] + ": " + why);
-    // the run's group and final scores, from its own files
-    nlohmann::json config = nlohmann::json::object(), summary = nlohmann::json::object();
-    if (auto t = read_file_if_readable((run / "config.json").string()))
-      config = nlohmann::json::parse(*t, nullptr, false);
-    if (auto t = read_file_if_readable((run / "summary.json").string()))
-      summary = nlohmann::json::parse(*t, nullptr, false);
-    auto text = [](const nlohmann::json& j, const char* key) {
-      return j.is_object() && j.contains(key) ? j[key].dump() : std::string("null");
-    };
-    if (k) run_rows += ",\n";
-    run_rows += "{\"name\":" + js_string(runs[k]) + ",\"task\":" + text(config, "task") +
-                ",\"variant\":" + text(config, "variant") + ",\"seed\":" + text(config, "seed") +
-                ",\"task_score\":" + text(summary, "task_score") +
-                ",\"container_score\":" + text(summary, "container_score") +
-                ",\"archive_size\":" + text(summary, "archive_size") +
-                ",\"page\":" + js_string(page) + ",\"note\":" + js_string(why) + "}";
-  }
-  run_rows += "]";
+  const std::string run_rows = write_run_pages(sweep, out, run_options, report);
 
   // the analysis's figures beside the page, where report.md's links point
   report.has_analysis = fs::exists(analysis / "report.md");
