@@ -17,5 +17,6 @@ add_library(ruda_qd STATIC
 target_include_directories(ruda_qd PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda_qd PUBLIC ruda_util Eigen3::Eigen OpenMP::OpenMP_CXX)
 
-add_library(ruda_nn STATIC nn/conv_autoencoder.cc nn/training_profile.cc)
+add_library(ruda_nn STATIC nn/conv_autoencoder.cc nn/conv_autoencoder_step.cc
+                           nn/training_profile.cc)
 target_link_libraries(ruda_nn PUBLIC ruda_qd)

@@ -114,6 +114,9 @@ class ConvAutoEncoder : public Encoder {
  private:
   using Mat = nn::Mat<float>;
   using Workspaces = std::vector<nn::Workspace<float>>;
+  // parameters per parallel block of the gradient sum and the update: a block of each of the
+  // lanes' gradients and Adam's vectors stays in cache
+  static constexpr Eigen::Index kUpdateBlock = 16384;
 
   // x = the (features x width) normalised columns for rows [begin, end) of `rows`, then zero
   // columns up to width (width 0: end - begin)
@@ -122,6 +125,15 @@ class ConvAutoEncoder : public Encoder {
   // one Adam step on the rows [begin, end) of order; returns the summed squared error
   double step(const RowMatrix& scaled, const std::vector<Eigen::Index>& order, std::size_t begin,
               std::size_t end, nn::TrainingProfile* profile);
+  // the lanes' workspaces pointed at this object's packed weights and the Linear layers' chunk
+  // buffers, those `widest` columns wide (conv_autoencoder_step.cc)
+  void prepare_lanes(std::size_t widest);
+  // a lane's slice [lo, hi) of the chunk starting at row `from` of the batch at `begin`:
+  // forward, loss, backward into the lane's gradient (set by the first chunk, added to by the
+  // others); returns the slice's squared error
+  double lane_slice(const RowMatrix& scaled, const std::vector<Eigen::Index>& order,
+                    std::size_t begin, std::size_t from, std::size_t lo, std::size_t hi, int lane,
+                    bool first_chunk, float grad_scale, nn::LayerTimes* times);
   // the lanes' gradients summed in lane order into lane 0's, element ranges in parallel (those
   // of the layers computing theirs over the batch left out)
   void sum_lane_gradients();

@@ -7,10 +7,30 @@
 // proportion to them, so that its rows add up to the training's wall time.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
 namespace ruda::nn {
+
+// seconds from one lap to the next, for a profile; reads the clock only when on (profiling)
+class ProfileClock {
+ public:
+  explicit ProfileClock(bool on) : on_(on) {
+    if (on_) last_ = std::chrono::steady_clock::now();
+  }
+  double lap() {
+    if (!on_) return 0;
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 struct LayerProfile {
   std::string name;       // e.g. "Conv1d 18->128 k3"
