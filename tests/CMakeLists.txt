@@ -65,6 +65,7 @@ add_executable(qd_tests
   qd/descriptor_source_test.cc
   qd/nn/conv_autoencoder_test.cc
   qd/nn/nn_layers_test.cc
+  qd/nn/winograd_layers_test.cc
   qd/pca_encoder_test.cc
   qd/qd_loop_test.cc
   qd/qd_metrics_test.cc

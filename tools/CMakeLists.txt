@@ -6,6 +6,7 @@ add_executable(ruda
   command_options.cc
   compare_command.cc
   bench_command.cc
+  bench_costs.cc
   eval_command.cc
   explore_command.cc
   render_command.cc

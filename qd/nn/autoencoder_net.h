@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "qd/nn/nn_layers.h"
+#include "qd/nn/conv_layers.h"
 #include "qd/rng.h"
 
 namespace ruda::nn {
