@@ -21,6 +21,7 @@ add_executable(engine_tests
   engine/servo_test.cc
   engine/util/atomic_file_test.cc
   engine/util/child_process_test.cc
+  engine/util/enum_names_test.cc
   engine/util/file_read_test.cc
   engine/util/number_format_test.cc
   engine/util/output_folder_test.cc

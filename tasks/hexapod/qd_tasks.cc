@@ -5,27 +5,21 @@
 #include <stdexcept>
 
 #include "engine/orientation.h"
+#include "engine/util/enum_names.h"
 
 namespace ruda {
 
-TaskKind parse_task(const std::string& name) {
-  if (name == "navigation") return TaskKind::kNavigation;
-  if (name == "forward") return TaskKind::kForward;
-  if (name == "halfroll") return TaskKind::kHalfRoll;
-  throw std::invalid_argument("unknown task '" + name + "' (navigation, forward or halfroll)");
-}
+namespace {
 
-const char* task_name(TaskKind task) {
-  switch (task) {
-    case TaskKind::kNavigation:
-      return "navigation";
-    case TaskKind::kForward:
-      return "forward";
-    case TaskKind::kHalfRoll:
-      return "halfroll";
-  }
-  return "unknown";
-}
+const EnumNames<TaskKind, 3> kTaskNames = {{{TaskKind::kNavigation, "navigation"},
+                                            {TaskKind::kForward, "forward"},
+                                            {TaskKind::kHalfRoll, "halfroll"}}};
+
+}  // namespace
+
+TaskKind parse_task(const std::string& name) { return parse_enum(kTaskNames, name, "task"); }
+
+const char* task_name(TaskKind task) { return enum_name(kTaskNames, task); }
 
 double circular_orientation_fitness(double x, double y, double yaw) {
   // the circle through the start, tangent to the start's heading, that passes through (x, y):

@@ -10,10 +10,19 @@
 
 #include "engine/controller.h"
 #include "engine/json_text.h"
+#include "engine/util/enum_names.h"
 #include "engine/util/file_read.h"
 
 namespace ruda {
 namespace {
+
+const EnumNames<Variant, 5> kVariantNames = {{{Variant::kRuda, "ruda"},
+                                              {Variant::kAurora, "aurora"},
+                                              {Variant::kRmes, "rmes"},
+                                              {Variant::kMes, "mes"},
+                                              {Variant::kHc, "hc"}}};
+const EnumNames<EarlyStopping, 2> kEarlyStoppingNames = {
+    {{EarlyStopping::kRisingWindow, "window"}, {EarlyStopping::kPatience, "patience"}}};
 
 using nlohmann::json;
 
@@ -154,35 +163,14 @@ const std::vector<Field>& fields() {
 }  // namespace
 
 EarlyStopping parse_early_stopping(const std::string& name) {
-  if (name == "window") return EarlyStopping::kRisingWindow;
-  if (name == "patience") return EarlyStopping::kPatience;
-  throw std::invalid_argument("unknown early stopping '" + name + "' (window or patience)");
+  return parse_enum(kEarlyStoppingNames, name, "early stopping");
 }
 
 Variant parse_variant(const std::string& name) {
-  if (name == "ruda") return Variant::kRuda;
-  if (name == "aurora") return Variant::kAurora;
-  if (name == "rmes") return Variant::kRmes;
-  if (name == "mes") return Variant::kMes;
-  if (name == "hc") return Variant::kHc;
-  throw std::invalid_argument("unknown variant '" + name + "' (ruda, aurora, rmes, mes or hc)");
+  return parse_enum(kVariantNames, name, "variant");
 }
 
-const char* variant_name(Variant v) {
-  switch (v) {
-    case Variant::kRuda:
-      return "ruda";
-    case Variant::kAurora:
-      return "aurora";
-    case Variant::kRmes:
-      return "rmes";
-    case Variant::kMes:
-      return "mes";
-    case Variant::kHc:
-      return "hc";
-  }
-  return "unknown";
-}
+const char* variant_name(Variant v) { return enum_name(kVariantNames, v); }
 
 void check_engine_name(const std::string& name) {
   if (name != "mujoco" && name != "dart") {
