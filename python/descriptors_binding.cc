@@ -9,7 +9,7 @@
 #include "python/bindings.h"
 #include "python/result_arrays.h"
 #include "qd/archive.h"
-#include "qd/metric.h"
+#include "qd/distance_metric.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hand_coded_grids.h"
 #include "tasks/hexapod/hexapod_scorer.h"

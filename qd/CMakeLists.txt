@@ -7,7 +7,7 @@ add_library(ruda_qd STATIC
   descriptor_normalisation.cc
   descriptor_source.cc
   encoder.cc
-  metric.cc
+  distance_metric.cc
   pca_encoder.cc
   qd_loop.cc
   qd_metrics.cc

@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "qd/metric.h"
+#include "qd/distance_metric.h"
 #include "qd/types.h"
 
 namespace ruda {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "qd/descriptor_source.h"
-#include "qd/metric.h"
+#include "qd/distance_metric.h"
 #include "qd/types.h"
 
 namespace ruda {

@@ -47,7 +47,7 @@ target_link_libraries(ruda_analysis PUBLIC ruda_run)
 add_library(ruda_compare STATIC
   compare/compare_report.cc
   compare/engine_compare.cc
-  compare/engine_comparison.cc
+  compare/comparison_statistics.cc
   compare/reference_cases.cc
 )
 target_link_libraries(ruda_compare PUBLIC ruda_hexapod ruda_analysis ruda_dart_client ruda_bench)

@@ -84,7 +84,7 @@ add_executable(tasks_tests
   tasks/analysis/gnuplot_test.cc
   tasks/analysis/statistics_test.cc
   tasks/compare/compare_report_test.cc
-  tasks/compare/engine_comparison_test.cc
+  tasks/compare/comparison_statistics_test.cc
   tasks/hexapod/downstream_task_test.cc
   tasks/hexapod/hand_coded_grids_test.cc
   tasks/hexapod/hexapod_qd_metrics_test.cc

@@ -12,7 +12,7 @@ add_executable(ruda
   render_command.cc
   reproduce_command.cc
   run_command.cc
-  sweep_runs.cc
+  sweep_launch.cc
 )
 target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda PRIVATE ruda_run ruda_analysis ruda_compare ruda_tasks_render ruda_explore

@@ -6,7 +6,7 @@
 #include "tasks/analysis/analysis.h"
 #include "tasks/run/sweep.h"
 #include "tools/commands.h"
-#include "tools/sweep_runs.h"
+#include "tools/sweep_launch.h"
 
 namespace ruda {
 namespace {

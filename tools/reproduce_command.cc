@@ -12,7 +12,7 @@
 #include "tasks/analysis/claims.h"
 #include "tasks/analysis/reproduction.h"
 #include "tools/commands.h"
-#include "tools/sweep_runs.h"
+#include "tools/sweep_launch.h"
 
 namespace ruda {
 namespace {

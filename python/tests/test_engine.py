@@ -183,7 +183,8 @@ def test_gil_released_while_a_batch_runs(engine):
     while not ticks:
         time.sleep(0.001)
     t0 = time.perf_counter()
-    engine.evaluate(ruda.random_genomes(9, 4 * THREADS))
+    # long enough to tell at the servo step's speed: about 0.2 s on 2 threads
+    engine.evaluate(ruda.random_genomes(9, 16 * THREADS))
     t1 = time.perf_counter()
     stop.set()
     t.join()

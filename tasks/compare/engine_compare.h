@@ -10,7 +10,7 @@
 
 #include "engine/dart/dart_backend.h"
 #include "engine/evaluation.h"
-#include "tasks/compare/engine_comparison.h"
+#include "tasks/compare/comparison_statistics.h"
 #include "tasks/compare/reference_cases.h"
 
 namespace ruda {

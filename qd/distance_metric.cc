@@ -1,4 +1,4 @@
-#include "qd/metric.h"
+#include "qd/distance_metric.h"
 
 namespace ruda {
 

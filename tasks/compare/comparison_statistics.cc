@@ -1,4 +1,4 @@
-#include "tasks/compare/engine_comparison.h"
+#include "tasks/compare/comparison_statistics.h"
 
 #include <algorithm>
 #include <cmath>

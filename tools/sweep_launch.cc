@@ -1,4 +1,4 @@
-#include "tools/sweep_runs.h"
+#include "tools/sweep_launch.h"
 
 #include <fcntl.h>
 #include <unistd.h>
