@@ -76,9 +76,8 @@ BareRound bare_round(const mjModel* m, const ServoParameters* servo, std::vector
 
 // the constraint solver's iterations per physics step of the engine's episodes on genomes
 // (untimed: the count is the same whatever the timing)
-double engine_solver_iterations(const mjModel* m, std::vector<DataPtr>& data,
-                                const std::vector<Genome>& genomes) {
-  const EpisodePlan plan = make_episode_plan(m);
+double engine_solver_iterations(const mjModel* m, const EpisodePlan& plan,
+                                std::vector<DataPtr>& data, const std::vector<Genome>& genomes) {
   const int threads = static_cast<int>(data.size());
   std::vector<long> steps(threads, 0), iterations(threads, 0);
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -146,7 +145,7 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
 
   std::vector<DataPtr> data;
   for (int t = 0; t < rep.threads; ++t) data.push_back(make_data(m));
-  const ServoParameters servo = find_servo(m, find_hexapod_layout(m));
+  const EpisodePlan plan = make_episode_plan(m);
 
   // a round: 16 episodes per thread, and 20000 bare steps per thread (the testspeed
   // command); about half a second each at 50 k steps/s per thread
@@ -160,7 +159,7 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
   long eval_steps = 0, neutral_steps = 0;
   auto start = Clock::now();
   for (int round = 0; round < 3 || seconds_since(start) < seconds; ++round) {
-    BareRound b = bare_round(m, &servo, data, bare_steps, seed + round);
+    BareRound b = bare_round(m, &plan.servo, data, bare_steps, seed + round);
     bare_rates.push_back(b.steps_per_s);
     bare_contacts.push_back(b.contacts_per_step);
     bare_iterations += b.solver_iterations_per_step;
@@ -205,7 +204,7 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
   rep.humanoid_testspeed_steps_per_s = humanoid.empty() ? 0 : median(humanoid);
   // the first round's random controllers again, counting the solver's iterations
   rep.solver_iterations =
-      engine_solver_iterations(m, data, random_genomes(mix_seed(seed), per_round));
+      engine_solver_iterations(m, plan, data, random_genomes(mix_seed(seed), per_round));
   return rep;
 }
 

@@ -16,9 +16,6 @@
 namespace ruda::dart_module {
 namespace {
 
-using dart::dynamics::BodyNode;
-using dart::dynamics::RevoluteJoint;
-
 class Model final : public DartModel {
  public:
   Model(const mjModel* m, const DartOptions& o)

@@ -20,16 +20,6 @@
 namespace ruda::dart_module {
 namespace {
 
-using dart::dynamics::BodyNode;
-using dart::dynamics::DegreeOfFreedom;
-using dart::dynamics::FreeJoint;
-using dart::dynamics::RevoluteJoint;
-using dart::dynamics::ShapeNode;
-using dart::dynamics::Skeleton;
-using dart::dynamics::SkeletonPtr;
-using dart::dynamics::WeldJoint;
-using dart::simulation::WorldPtr;
-
 class DartSimulator final : public EpisodeSimulator {
  public:
   // keeps the translation alive: a simulator may outlive the model it came from

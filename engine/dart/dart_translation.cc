@@ -41,16 +41,6 @@ Eigen::Isometry3d pose(const double* pos, const double* quat) {
 
 namespace {
 
-using dart::dynamics::BodyNode;
-using dart::dynamics::DegreeOfFreedom;
-using dart::dynamics::FreeJoint;
-using dart::dynamics::RevoluteJoint;
-using dart::dynamics::ShapeNode;
-using dart::dynamics::Skeleton;
-using dart::dynamics::SkeletonPtr;
-using dart::dynamics::WeldJoint;
-using dart::simulation::WorldPtr;
-
 // the collision detector by name; each is checked against the shapes the model uses
 std::shared_ptr<dart::collision::CollisionDetector> make_detector(const std::string& name,
                                                                   bool capsules, bool plane) {
@@ -413,7 +403,7 @@ void translate(const mjModel* m, const DartOptions& o, Translation& t) {
   std::lock_guard lock(g_world_mutex);
   create_world(m, o, geoms, t);
   if (geoms.floor >= 0) add_floor(m, geoms, t);
-  dart::dynamics::SkeletonPtr robot = build_robot(m, geoms.floor, t);
+  SkeletonPtr robot = build_robot(m, geoms.floor, t);
   t.world->addSkeleton(robot);
   mark_tibias(m, t);
   add_actuators(m, *robot, t);

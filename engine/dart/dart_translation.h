@@ -23,6 +23,17 @@
 
 namespace ruda::dart_module {
 
+// the DART names the module's files use
+using dart::dynamics::BodyNode;
+using dart::dynamics::DegreeOfFreedom;
+using dart::dynamics::FreeJoint;
+using dart::dynamics::RevoluteJoint;
+using dart::dynamics::ShapeNode;
+using dart::dynamics::Skeleton;
+using dart::dynamics::SkeletonPtr;
+using dart::dynamics::WeldJoint;
+using dart::simulation::WorldPtr;
+
 // ODE's global set-up runs in its collision detector's constructor and destructor, and DART's
 // cloning has crashed from several threads: worlds are made and dropped under this lock
 extern std::mutex g_world_mutex;
@@ -58,7 +69,7 @@ struct Translation {
     world.reset();
   }
   const mjModel* m = nullptr;
-  dart::simulation::WorldPtr world;  // the template, never stepped
+  WorldPtr world;  // the template, never stepped
   std::string collision;
   int root_joint = -1;  // MuJoCo's free joint, or -1 for a fixed base
   int root_body = -1;
