@@ -1,5 +1,6 @@
 #include "tasks/run/run_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -132,6 +133,7 @@ const std::vector<Field>& fields() {
       integer("batch_size", &RunConfig::batch_size, 1, 1'000'000),
       integer("initial_batches", &RunConfig::initial_batches, 1, 1000),
       integer("target_size", &RunConfig::target_size, 0, 10'000'000),
+      real("target_scale", &RunConfig::target_scale, 0, 1, true),
       real("alpha", &RunConfig::alpha, 0, 1, true),
       integer("refill_period", &RunConfig::refill_period, 1, kBig),
       real("epsilon", &RunConfig::epsilon, 0, 1, true, true),
@@ -212,8 +214,9 @@ json RunConfig::to_json() const {
 }
 
 std::size_t RunConfig::resolved_target() const {
-  return target_size > 0 ? static_cast<std::size_t>(target_size)
-                         : make_qd_task(task_kind()).default_target;
+  if (target_size > 0) return static_cast<std::size_t>(target_size);
+  const double scaled = std::round(target_scale * make_qd_task(task_kind()).default_target);
+  return static_cast<std::size_t>(std::max(1.0, scaled));
 }
 
 LoopConfig RunConfig::loop_config() const {

@@ -44,7 +44,9 @@ struct RunConfig {
 
   int batch_size = 128;
   int initial_batches = 2;
-  int target_size = 0;  // 0: the task's (1500 navigation, 5000 otherwise)
+  int target_size = 0;  // 0: the task's (1500 navigation, 5000 otherwise) times target_scale
+  // a reduced grid scales every task's N_target alike (navigation's 1500 with the others' 5000)
+  double target_scale = 1;
   double alpha = 5e-6;
   int refill_period = 10;
   double epsilon = 0.1;

@@ -38,6 +38,24 @@ TEST(RunConfigTest, DefaultsAreThePapers) {
   EXPECT_TRUE(c.loop_config().rescale_threshold_at_encoder_update);
 }
 
+TEST(RunConfigTest, TargetScaleScalesEachTasksTarget) {
+  // a reduced grid keeps the paper's ratio of the tasks' targets (5000 : 1500)
+  RunConfig c;
+  c.target_scale = 0.05;
+  EXPECT_EQ(c.resolved_target(), 250u);
+  c.task = "navigation";
+  EXPECT_EQ(c.resolved_target(), 75u);
+  EXPECT_EQ(c.loop_config().size_control.target, 75u);
+  c.target_scale = 1e-9;  // never an empty target
+  EXPECT_EQ(c.resolved_target(), 1u);
+  c.target_size = 40;  // an explicit size wins
+  EXPECT_EQ(c.resolved_target(), 40u);
+  EXPECT_EQ(RunConfig().to_json()["target_scale"], 1.0);
+  EXPECT_EQ(error_of(R"({"target_scale": 0})"), "c.json: 'target_scale' must be in (0, 1], got 0");
+  EXPECT_EQ(error_of(R"({"target_scale": 1.5})"),
+            "c.json: 'target_scale' must be in (0, 1], got 1.5");
+}
+
 TEST(RunConfigTest, EncoderTrainingDefaultsToTheLabs) {
   // AURORA's params_hexapod.hpp and network_loader_pytorch.hpp (qd/nn/conv_autoencoder.h)
   const RunConfig c;
