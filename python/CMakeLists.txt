@@ -1,5 +1,6 @@
 # python/: the `ruda` package. _ruda is the pybind11 module (the engine, the hand-coded
-# descriptors and task scores); ruda/ wraps it in Python (Engine's default model, load_run).
+# descriptors and task scores, the variants' table); ruda/ wraps it in Python (Engine's default
+# model, load_run).
 # The package is assembled in the build tree, <build>/python/ruda/, importable with
 # PYTHONPATH=<build>/python; pyproject.toml builds a wheel from the same targets (scikit-build-core)
 # NO_EXTRAS: no link-time optimisation of the module (the libraries it links are not LTO objects,
@@ -9,9 +10,10 @@ pybind11_add_module(_ruda MODULE NO_EXTRAS
   descriptors_binding.cc
   engine_binding.cc
   result_arrays.cc
+  variants_binding.cc
 )
 target_include_directories(_ruda PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(_ruda PRIVATE ruda_hexapod)
+target_link_libraries(_ruda PRIVATE ruda_hexapod ruda_variants)
 set(ruda_python_package ${CMAKE_CURRENT_BINARY_DIR}/ruda)
 set_target_properties(_ruda PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ruda_python_package})
 

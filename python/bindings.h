@@ -7,5 +7,6 @@ namespace ruda::python {
 
 void bind_engine(pybind11::module_& m);       // engine_binding.cc: ruda.Engine
 void bind_descriptors(pybind11::module_& m);  // descriptors_binding.cc: ruda.descriptors
+void bind_variants(pybind11::module_& m);     // variants_binding.cc: ruda.variants
 
 }  // namespace ruda::python

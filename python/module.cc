@@ -14,4 +14,5 @@ PYBIND11_MODULE(_ruda, m) {
         "the model ruda's CLI uses when --model is not given");
   ruda::python::bind_engine(m);
   ruda::python::bind_descriptors(m);
+  ruda::python::bind_variants(m);
 }

@@ -20,3 +20,7 @@ target_link_libraries(ruda_qd PUBLIC ruda_util Eigen3::Eigen OpenMP::OpenMP_CXX)
 add_library(ruda_nn STATIC nn/conv_autoencoder.cc nn/conv_autoencoder_step.cc
                            nn/training_profile.cc)
 target_link_libraries(ruda_nn PUBLIC ruda_qd)
+
+# the five variants, assembled from the parts above (variants.h)
+add_library(ruda_variants STATIC variants.cc)
+target_link_libraries(ruda_variants PUBLIC ruda_nn)

@@ -25,7 +25,7 @@ add_library(ruda_run STATIC
   run/slurm_array.cc
   run/sweep.cc
 )
-target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_nn ruda_mpi ruda_dart_client ruda_bench)
+target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_variants ruda_mpi ruda_dart_client ruda_bench)
 
 # the paper's claims (analysis/paper_claims.json) are compiled in, so an installed ruda has them
 file(READ analysis/paper_claims.json RUDA_PAPER_CLAIMS)

@@ -71,10 +71,11 @@ add_executable(qd_tests
   qd/qd_loop_test.cc
   qd/qd_metrics_test.cc
   qd/relevance_test.cc
+  qd/variants_test.cc
   qd/variation_test.cc
 )
 target_include_directories(qd_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(qd_tests PRIVATE ruda_nn GTest::gtest_main)
+target_link_libraries(qd_tests PRIVATE ruda_variants GTest::gtest_main)
 gtest_discover_tests(qd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # tasks: the simulation bound to the QD code

@@ -77,7 +77,7 @@ CommandAction add_sweep_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--config", o->config, "a run configuration applied to every run");
   sub->add_option("--engine", o->engine, "simulator of every run: mujoco or dart")
-      ->check(CLI::IsMember({"mujoco", "dart"}));
+      ->check(CLI::IsMember(engine_names()));
   sub->add_option("--out", o->out, "sweep folder: runs/ and analysis/ (default results/sweep)");
   add_mpi_timeout_option(sub);
   add_slurm_options(sub, c->slurm);

@@ -100,7 +100,7 @@ CommandAction add_render_command(CLI::App& app) {
   o->engine_opt = sub->add_option("--engine", o->settings.engine,
                                   "engine to replay --genome on: mujoco or dart (a run "
                                   "replays on its own)")
-                      ->check(CLI::IsMember({"mujoco", "dart"}))
+                      ->check(CLI::IsMember(engine_names()))
                       ->capture_default_str();
   sub->add_flag("--montage", o->settings.montage, "one video with the behaviours in turn");
   sub->add_flag("--no-trace", o->no_trace, "do not draw the torso's path on the floor");

@@ -101,8 +101,8 @@ CommandAction add_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
   SweepOptions& s = o->sweep;
   // the paper's protocol by default (docs/reproducing.md for a reduced scale)
-  s.tasks = {"navigation", "forward", "halfroll"};
-  s.variants = {"ruda", "aurora", "rmes", "mes", "hc"};
+  s.tasks = task_names();
+  s.variants = variant_names();
   s.seeds.resize(10);
   std::iota(s.seeds.begin(), s.seeds.end(), 1);
   s.iterations = 15000;
@@ -118,7 +118,7 @@ CommandAction add_reproduce_command(CLI::App& app) {
                   "a run configuration applied to every run (e.g. "
                   "tasks/analysis/reduced_scale.json)");
   sub->add_option("--engine", s.engine, "simulator of every run: mujoco or dart")
-      ->check(CLI::IsMember({"mujoco", "dart"}));
+      ->check(CLI::IsMember(engine_names()));
   sub->add_option("--claims", o->claims,
                   "claims to check (default: the paper's, tasks/analysis/paper_claims.json)");
   sub->add_option("--out", s.out,

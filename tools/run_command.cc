@@ -193,10 +193,10 @@ CommandAction add_run_command(CLI::App& app) {
       "run", "run one experiment (a task and a variant) into a run folder; --resume continues one");
   o->task_opt =
       sub->add_option("--task", o->task, "navigation, forward or halfroll (default forward)")
-          ->check(CLI::IsMember({"navigation", "forward", "halfroll"}));
+          ->check(CLI::IsMember(task_names()));
   o->variant_opt =
       sub->add_option("--variant", o->variant, "ruda, aurora, rmes, mes or hc (default ruda)")
-          ->check(CLI::IsMember({"ruda", "aurora", "rmes", "mes", "hc"}));
+          ->check(CLI::IsMember(variant_names()));
   o->iterations_opt = sub->add_option("--iterations", o->iterations, "iterations (default 15000)")
                           ->check(CLI::Range(1, 1000000000));
   o->seed_opt =
@@ -206,7 +206,7 @@ CommandAction add_run_command(CLI::App& app) {
   o->model_opt = sub->add_option("--model", o->model, "MJCF model (default models/hexapod.xml)");
   o->engine_opt = sub->add_option("--engine", o->engine,
                                   "simulator: mujoco (default) or dart (the paper's; slower)")
-                      ->check(CLI::IsMember({"mujoco", "dart"}));
+                      ->check(CLI::IsMember(engine_names()));
   add_mpi_timeout_option(sub);
   sub->add_option("--out", o->out,
                   "run folder (default results/TASK-VARIANT-sSEED-DATE); must be new or empty");

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ruda {
 
@@ -19,6 +20,14 @@ const char* enum_name(const EnumNames<E, N>& names, E v) {
   for (const auto& [value, name] : names)
     if (value == v) return name;
   return "unknown";
+}
+
+// every name, in the table's order (a command line's choices, a default list)
+template <typename E, std::size_t N>
+std::vector<std::string> enum_name_list(const EnumNames<E, N>& names) {
+  std::vector<std::string> out;
+  for (const auto& [value, name] : names) out.emplace_back(name);
+  return out;
 }
 
 // the value named `name`; throws std::invalid_argument "unknown WHAT 'NAME' (a, b or c)"

@@ -19,6 +19,7 @@ from ._ruda import (
     mujoco_version,
     random_genomes,
     task_scores,
+    variants,
 )
 from ._ruda import Engine as _Engine
 from .run_folder import load_run
@@ -34,6 +35,7 @@ __all__ = [
     "mujoco_version",
     "random_genomes",
     "task_scores",
+    "variants",
 ]
 
 

@@ -77,3 +77,14 @@ def test_wrong_shape_names_the_field(results):
 def test_not_a_mapping():
     with pytest.raises(TypeError, match="mapping of arrays"):
         ruda.descriptors(3)
+
+
+def test_variants_table():
+    # the paper's Table 3, from the QD core's own table
+    v = ruda.variants()
+    assert list(v) == ["ruda", "aurora", "rmes", "mes", "hc"]
+    assert v["ruda"] == {"descriptor": "learned", "fitness": False, "relevance": True}
+    assert v["aurora"] == {"descriptor": "learned", "fitness": True, "relevance": False}
+    assert v["rmes"] == {"descriptor": "mean_streams", "fitness": False, "relevance": True}
+    assert v["mes"] == {"descriptor": "mean_streams", "fitness": True, "relevance": False}
+    assert v["hc"] == {"descriptor": "hand_coded", "fitness": True, "relevance": False}

@@ -21,6 +21,8 @@ TaskKind parse_task(const std::string& name) { return parse_enum(kTaskNames, nam
 
 const char* task_name(TaskKind task) { return enum_name(kTaskNames, task); }
 
+std::vector<std::string> task_names() { return enum_name_list(kTaskNames); }
+
 double circular_orientation_fitness(double x, double y, double yaw) {
   // the circle through the start, tangent to the start's heading, that passes through (x, y):
   // beta is the heading a robot following it has on arrival

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/evaluation.h"
 #include "tasks/hexapod/hexapod_scorer.h"
@@ -18,6 +19,8 @@ enum class TaskKind { kNavigation, kForward, kHalfRoll };
 // "navigation", "forward" or "halfroll"; throws std::invalid_argument for anything else
 TaskKind parse_task(const std::string& name);
 const char* task_name(TaskKind task);
+// every task's name: navigation, forward, halfroll
+std::vector<std::string> task_names();
 
 struct QdTask {
   TaskKind kind;

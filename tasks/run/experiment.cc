@@ -20,8 +20,6 @@
 #include "engine/util/build_info.h"
 #include "engine/util/file_read.h"
 #include "engine/util/number_format.h"
-#include "qd/descriptor_normalisation.h"
-#include "qd/nn/conv_autoencoder.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
 #include "tasks/hexapod/navigation_resimulation.h"
 #include "tasks/run/checkpoint.h"
@@ -162,8 +160,7 @@ Experiment::Experiment(RunConfig config, std::string dir)
     : config_(std::move(config)),
       dir_(std::move(dir)),
       variant_(config_.variant_kind()),
-      qd_task_(make_qd_task(config_.task_kind())),
-      buffer_(static_cast<std::size_t>(config_.buffer_size)) {
+      qd_task_(make_qd_task(config_.task_kind())) {
   config_.validate();
   if (config_.model.empty()) config_.model = default_model_path();
   model_ = load_model(config_.model);
@@ -171,45 +168,15 @@ Experiment::Experiment(RunConfig config, std::string dir)
 
   // the task's fitness for the variants that have one; the hand-coded descriptor for HC
   FitnessFunction fitness = variant_has_fitness(variant_) ? qd_task_.fitness : FitnessFunction{};
-  DescriptorFunction descriptor =
-      variant_ == Variant::kHc ? qd_task_.descriptor : DescriptorFunction{};
+  DescriptorFunction descriptor = variant_traits(variant_).descriptor == DescriptorKind::kHandCoded
+                                      ? qd_task_.descriptor
+                                      : DescriptorFunction{};
   scorer_ = std::make_unique<HexapodScorer>(*evaluator_, fitness, descriptor);
 
-  if (variant_learns(variant_)) {
-    AutoEncoderConfig ae;
-    ae.shape.latent = config_.latent_dimension;
-    ae.learning_rate = config_.learning_rate;
-    ae.batch_size = config_.encoder_batch_size;
-    ae.max_epochs = config_.encoder_max_epochs;
-    ae.stopping = parse_early_stopping(config_.encoder_stopping);
-    ae.window = config_.encoder_window;
-    ae.patience = config_.encoder_patience;
-    ae.reset_optimiser = config_.encoder_reset_adam;
-    ae.max_rows = config_.encoder_max_rows;
-    ae.threads = config_.threads;
-    Rng init(mix_seed(config_.seed ^ 0xae));  // the encoder's own initialisation stream
-    auto encoder = std::make_unique<ConvAutoEncoder>(ae, init);
-    encoder_ = encoder.get();
-    auto learned = std::make_unique<LearnedDescriptors>(std::move(encoder));
-    learned_ = learned.get();
-    source_ = std::move(learned);
-  } else if (variant_ == Variant::kHc) {
-    source_ = std::make_unique<HandCodedDescriptors>(qd_task_.descriptor_dimension);
-  } else {
-    source_ = std::make_unique<MeanStreamDescriptors>(kStreams, kSamples);
-  }
-  if (config_.normalise_descriptors && variant_ != Variant::kHc) {
-    source_ = std::make_unique<NormalisedDescriptors>(std::move(source_));
-  }
-
-  if (variant_uses_relevance(variant_)) {
-    metric_ = std::make_unique<RelevanceMetric>(buffer_, config_.relevance_k);
-  } else {
-    metric_ = std::make_unique<EuclideanMetric>();
-  }
+  Rng init(mix_seed(config_.seed ^ 0xae));  // the encoder's own initialisation stream
+  parts_ = make_variant(config_.variant_config(), init);
   task_ = make_downstream_task(config_.task_kind());
-  loop_ = std::make_unique<QdLoop>(config_.loop_config(), *scorer_, *source_, *metric_);
-  if (variant_uses_relevance(variant_)) loop_->use_relevance(*task_, buffer_, config_.task_period);
+  loop_ = make_variant_loop(parts_, *scorer_, *task_);
   session_start_ = now_s();
 }
 
@@ -254,10 +221,11 @@ void Experiment::resume() {
   loop_->rng().set_state(d.rng_state);
   loop_->archive().restore(std::move(d.elites), std::move(d.descriptors));
   loop_->archive().set_threshold(d.threshold);
-  buffer_.restore(std::move(d.buffer_members), std::move(d.buffer_descriptors), d.buffer_next);
-  if (learned_) {
-    learned_->set_ready(d.encoder_trained);
-    if (d.encoder) encoder_->set_state(std::move(*d.encoder));
+  parts_.buffer->restore(std::move(d.buffer_members), std::move(d.buffer_descriptors),
+                         d.buffer_next);
+  if (parts_.learned) {
+    parts_.learned->set_ready(d.encoder_trained);
+    if (d.encoder) parts_.encoder->set_state(std::move(*d.encoder));
   }
   task_score_ = d.task_score;
   container_score_ = d.container_score;
@@ -280,12 +248,12 @@ void Experiment::checkpoint() {
   d.threshold = loop_->archive().threshold();
   d.elites = loop_->archive().elites();
   d.descriptors = loop_->archive().descriptors();
-  d.buffer_next = buffer_.next();
-  d.buffer_members = buffer_.members();
-  d.buffer_descriptors = buffer_.descriptors();
-  if (learned_) {
-    d.encoder_trained = learned_->ready();
-    d.encoder = encoder_->state();
+  d.buffer_next = parts_.buffer->next();
+  d.buffer_members = parts_.buffer->members();
+  d.buffer_descriptors = parts_.buffer->descriptors();
+  if (parts_.learned) {
+    d.encoder_trained = parts_.learned->ready();
+    d.encoder = parts_.encoder->state();
   }
   d.progress_bytes = fs::file_size(fs::path(dir_) / "progress.csv");
   d.task_score = task_score_;
@@ -307,8 +275,8 @@ void Experiment::append_progress(const IterationStats& s, bool scored) {
       csv_number(s.encoder_updated ? s.training.validation_loss : NAN) + "," +
       (s.encoder_updated ? std::to_string(s.training.epochs) : "") + "," +
       std::to_string(s.refilled ? 1 : 0) + "," + std::to_string(s.lost_at_refill) + "," +
-      (s.relevant >= 0 ? std::to_string(s.relevant) : "") + "," + std::to_string(buffer_.size()) +
-      "," + csv_number(scored ? task_score_ : NAN) + "," +
+      (s.relevant >= 0 ? std::to_string(s.relevant) : "") + "," +
+      std::to_string(parts_.buffer->size()) + "," + csv_number(scored ? task_score_ : NAN) + "," +
       csv_number(scored ? container_score_ : NAN) + "," + csv_number(s.evals_per_s) + "," +
       csv_number(s.seconds) + "," + csv_number(s.evaluation_seconds) + "," +
       csv_number(s.archive_seconds) + "," + csv_number(s.encoder_seconds);
@@ -360,7 +328,7 @@ bool Experiment::run(const std::function<void(const RunProgress&)>& on_iteration
 void Experiment::finish() {
   checkpoint();
   write_archive_folder(dir_, loop_->archive(),
-                       variant_uses_relevance(variant_) ? &buffer_ : nullptr);
+                       variant_uses_relevance(variant_) ? parts_.buffer.get() : nullptr);
   const double wall = wall_before_ + now_s() - session_start_;
   nlohmann::json summary = {
       {"task", config_.task},
@@ -372,7 +340,7 @@ void Experiment::finish() {
       {"container_score", number_or_null(container_score_)},
       {"archive_size", loop_->archive().size()},
       {"threshold", loop_->archive().threshold()},
-      {"buffer_size", buffer_.size()},
+      {"buffer_size", parts_.buffer->size()},
       {"evaluations", loop_->evaluations()},
       {"invalid_evaluations", loop_->invalid_evaluations()},
       {"evals_per_s", loop_->evaluations() / std::max(wall, 1e-9)},

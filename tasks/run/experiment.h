@@ -1,10 +1,10 @@
 // One run of one variant on one task, from its config to its run folder, resumable.
 //
 // Owns the whole stack: the model, the batch evaluator, the scorer with the task's fitness and
-// hand-coded descriptor, the descriptor source of the variant, the relevance buffer and metric
-// (RUDA, R-MeS), the QD loop and the downstream task. Task and container scores are computed
-// every task_period iterations and at the last one, for every variant; the standard QD metrics
-// (tasks/hexapod/hexapod_qd_metrics.h) every iteration, since they cost no simulation.
+// hand-coded descriptor, the variant's parts (qd/variants.h), the QD loop and the downstream task.
+// Task and container scores are computed every task_period iterations and at the last one, for
+// every variant; the standard QD metrics (tasks/hexapod/hexapod_qd_metrics.h) every iteration,
+// since they cost no simulation.
 #pragma once
 
 #include <atomic>
@@ -14,9 +14,8 @@
 
 #include "engine/evaluator.h"
 #include "engine/mujoco_model.h"
-#include "qd/nn/conv_autoencoder.h"
 #include "qd/qd_loop.h"
-#include "qd/relevance.h"
+#include "qd/variants.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hexapod_scorer.h"
 #include "tasks/run/run_config.h"
@@ -67,11 +66,7 @@ class Experiment {
   ModelPtr model_;
   std::unique_ptr<Evaluator> evaluator_;  // local, or over MPI workers (make_evaluator.h)
   std::unique_ptr<HexapodScorer> scorer_;
-  std::unique_ptr<DescriptorSource> source_;
-  LearnedDescriptors* learned_ = nullptr;  // source_, when the variant learns
-  ConvAutoEncoder* encoder_ = nullptr;
-  RelevanceBuffer buffer_;
-  std::unique_ptr<Metric> metric_;
+  VariantParts parts_;  // the variant's descriptor source, relevance buffer and metric
   std::unique_ptr<DownstreamTask> task_;
   std::unique_ptr<QdLoop> loop_;
   double task_score_ = std::numeric_limits<double>::quiet_NaN();

@@ -9,10 +9,7 @@
 #include "engine/util/quantiles.h"
 #include "qd/archive.h"
 #include "qd/container_size_control.h"
-#include "qd/descriptor_normalisation.h"
-#include "qd/descriptor_source.h"
-#include "qd/nn/conv_autoencoder.h"
-#include "qd/relevance.h"
+#include "qd/variants.h"
 #include "tasks/hexapod/hexapod_scorer.h"
 
 namespace ruda {
@@ -135,18 +132,18 @@ ArchiveCosts time_archive(DescriptorSource& source, const std::vector<Individual
   return costs;
 }
 
-// both pipelines: Euclidean (AURORA) and relevance to a buffer of every (N / buffer)-th elite
-void time_archives(DescriptorSource& source, const std::vector<Individual>& individuals,
+// both pipelines on RUDA's source: Euclidean (AURORA's metric) and RUDA's relevance to its
+// buffer, filled with every (N / buffer)-th elite
+void time_archives(VariantParts& ruda, const std::vector<Individual>& individuals,
                    const RowMatrix& descriptors, QdBenchmarkReport& rep) {
   EuclideanMetric euclid;
-  rep.euclidean = time_archive(source, individuals, descriptors, euclid, nullptr, rep);
-  RelevanceBuffer buffer(static_cast<std::size_t>(rep.buffer_size));
+  rep.euclidean = time_archive(*ruda.source, individuals, descriptors, euclid, nullptr, rep);
+  RelevanceBuffer& buffer = *ruda.buffer;
   const int stride = std::max(1, rep.archive_size / rep.buffer_size);
   for (int i = 0; i < rep.archive_size && buffer.size() < buffer.capacity(); i += stride) {
     buffer.push(individuals[i], descriptors.row(i).transpose());
   }
-  RelevanceMetric relevance(buffer, 15);
-  rep.relevance = time_archive(source, individuals, descriptors, relevance, &buffer, rep);
+  rep.relevance = time_archive(*ruda.source, individuals, descriptors, *ruda.metric, &buffer, rep);
 }
 
 // projection of a RUDA run: per iteration, simulation + insertion + a refill every 10, with
@@ -209,15 +206,15 @@ QdBenchmarkReport run_qd_benchmark(const mjModel* m, int threads, int archive_si
       evaluate_random_controllers(evaluator, total, seed, progress);
   rep.evals_per_s = total / since(t0);
 
-  AutoEncoderConfig ae;
-  ae.threads = threads;
+  // a RUDA run's parts with the paper's settings: latents z-scored over the container
+  VariantConfig ruda;
+  ruda.encoder.threads = threads;
+  ruda.buffer_size = rep.buffer_size;
   Rng rng(seed);
-  // the run's pipeline: latents z-scored over the container (descriptor_normalisation.h)
-  NormalisedDescriptors source(
-      std::make_unique<LearnedDescriptors>(std::make_unique<ConvAutoEncoder>(ae, rng)));
+  VariantParts parts = make_variant(ruda, rng);
   const RowMatrix descriptors =
-      time_encoder(source, pointers(individuals, 0, archive_size), rng, rep, progress);
-  time_archives(source, individuals, descriptors, rep);
+      time_encoder(*parts.source, pointers(individuals, 0, archive_size), rng, rep, progress);
+  time_archives(parts, individuals, descriptors, rep);
   project_run(rep);
   report(progress, 1.0);
   return rep;

@@ -8,6 +8,8 @@
 #include <functional>
 #include <vector>
 
+#include "qd/variants.h"
+
 namespace ruda {
 
 // one archive pipeline's costs (medians of 5)
@@ -21,9 +23,9 @@ struct ArchiveCosts {
 };
 
 struct QdBenchmarkReport {
-  int archive_size = 0;   // N, elites in the measured archive
-  int offspring = 128;    // batch inserted
-  int buffer_size = 200;  // relevance buffer members (RUDA's)
+  int archive_size = 0;                             // N, elites in the measured archive
+  int offspring = VariantConfig{}.loop.batch_size;  // batch inserted, the paper's
+  int buffer_size = VariantConfig{}.buffer_size;    // relevance buffer members (RUDA's)
   int threads = 0;
   double evals_per_s = 0;       // simulation, measured while collecting the observations
   ArchiveCosts euclidean;       // AURORA's pipeline (MeS: the same archive)

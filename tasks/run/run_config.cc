@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/controller.h"
+#include "engine/evaluation.h"
 #include "engine/json_text.h"
 #include "engine/util/enum_names.h"
 #include "engine/util/file_read.h"
@@ -17,11 +18,6 @@
 namespace ruda {
 namespace {
 
-const EnumNames<Variant, 5> kVariantNames = {{{Variant::kRuda, "ruda"},
-                                              {Variant::kAurora, "aurora"},
-                                              {Variant::kRmes, "rmes"},
-                                              {Variant::kMes, "mes"},
-                                              {Variant::kHc, "hc"}}};
 const EnumNames<EarlyStopping, 2> kEarlyStoppingNames = {
     {{EarlyStopping::kRisingWindow, "window"}, {EarlyStopping::kPatience, "patience"}}};
 
@@ -168,23 +164,24 @@ EarlyStopping parse_early_stopping(const std::string& name) {
   return parse_enum(kEarlyStoppingNames, name, "early stopping");
 }
 
-Variant parse_variant(const std::string& name) {
-  return parse_enum(kVariantNames, name, "variant");
+const char* early_stopping_name(EarlyStopping stopping) {
+  return enum_name(kEarlyStoppingNames, stopping);
 }
 
-const char* variant_name(Variant v) { return enum_name(kVariantNames, v); }
+const VariantConfig& qd_defaults() {
+  static const VariantConfig defaults;
+  return defaults;
+}
+
+std::vector<std::string> engine_names() { return {"mujoco", "dart"}; }
 
 void check_engine_name(const std::string& name) {
-  if (name != "mujoco" && name != "dart") {
-    throw std::invalid_argument("unknown engine '" + name + "' (mujoco or dart)");
+  const std::vector<std::string> names = engine_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    throw std::invalid_argument("unknown engine '" + name + "' (" + names[0] + " or " + names[1] +
+                                ")");
   }
 }
-
-bool variant_has_fitness(Variant v) {
-  return v == Variant::kAurora || v == Variant::kMes || v == Variant::kHc;
-}
-bool variant_uses_relevance(Variant v) { return v == Variant::kRuda || v == Variant::kRmes; }
-bool variant_learns(Variant v) { return v == Variant::kRuda || v == Variant::kAurora; }
 
 void RunConfig::apply_json(const json& j, const std::string& source) {
   if (!j.is_object()) throw std::invalid_argument(source + ": expected a JSON object");
@@ -219,8 +216,10 @@ std::size_t RunConfig::resolved_target() const {
   return static_cast<std::size_t>(std::max(1.0, scaled));
 }
 
-LoopConfig RunConfig::loop_config() const {
-  LoopConfig c;
+VariantConfig RunConfig::variant_config() const {
+  VariantConfig v;
+  v.variant = variant_kind();
+  LoopConfig& c = v.loop;
   c.batch_size = batch_size;
   c.initial_batches = initial_batches;
   c.genome_size = kGenomeSize;
@@ -229,9 +228,25 @@ LoopConfig RunConfig::loop_config() const {
   c.size_control = {resolved_target(), alpha, refill_period};
   c.mutation = {mutation_eta, mutation_rate, kGenomeLower, kGenomeUpper};
   c.seed = seed;
-  // z-scored descriptors keep their scale through encoder updates (docs/qd-core.md)
-  c.rescale_threshold_at_encoder_update = !normalise_descriptors;
-  return c;
+  AutoEncoderConfig& ae = v.encoder;
+  ae.shape.latent = latent_dimension;
+  ae.learning_rate = learning_rate;
+  ae.batch_size = encoder_batch_size;
+  ae.max_epochs = encoder_max_epochs;
+  ae.stopping = parse_early_stopping(encoder_stopping);
+  ae.window = encoder_window;
+  ae.patience = encoder_patience;
+  ae.reset_optimiser = encoder_reset_adam;
+  ae.max_rows = encoder_max_rows;
+  ae.threads = threads;
+  v.normalise_descriptors = normalise_descriptors;
+  v.buffer_size = buffer_size;
+  v.relevance_k = relevance_k;
+  v.task_period = task_period;
+  v.hand_coded_dimension = make_qd_task(task_kind()).descriptor_dimension;
+  v.streams = kStreams;
+  v.samples = kSamples;
+  return v;
 }
 
 void read_config_file(const std::string& path, RunConfig& config) {

@@ -4,33 +4,31 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/dart/dart_backend.h"
 #include "engine/hexapod.h"
 #include "qd/nn/conv_autoencoder.h"
 #include "qd/qd_loop.h"
+#include "qd/variants.h"
 #include "tasks/hexapod/qd_tasks.h"
 
 namespace ruda {
 
-// which descriptor, fitness and relevance a run uses (the paper's Table 3)
-enum class Variant { kRuda, kAurora, kRmes, kMes, kHc };
-
-// "ruda", "aurora", "rmes", "mes" or "hc"; throws std::invalid_argument otherwise
-Variant parse_variant(const std::string& name);
 // "window" or "patience" (RunConfig::encoder_stopping); throws std::invalid_argument otherwise
 EarlyStopping parse_early_stopping(const std::string& name);
-const char* variant_name(Variant v);
+const char* early_stopping_name(EarlyStopping stopping);
+// the simulators a run can use: mujoco, dart
+std::vector<std::string> engine_names();
 // "mujoco" or "dart"; throws std::invalid_argument naming the choices otherwise
 void check_engine_name(const std::string& name);
 
-bool variant_has_fitness(Variant v);     // aurora, mes, hc
-bool variant_uses_relevance(Variant v);  // ruda, rmes
-bool variant_learns(Variant v);          // ruda, aurora
+// the QD core's defaults, the paper's, which RunConfig's are (each written once, in qd/)
+const VariantConfig& qd_defaults();
 
 struct RunConfig {
   std::string task = "forward";
-  std::string variant = "ruda";
+  std::string variant = variant_name(qd_defaults().variant);
   int iterations = 15000;
   std::uint64_t seed = 0;
   int threads = 0;    // 0: one per core; does not change results
@@ -42,41 +40,40 @@ struct RunConfig {
   // the engine's robot revision (engine/hexapod.h): recorded, never chosen
   int robot_revision = kRobotRevision;
 
-  int batch_size = 128;
-  int initial_batches = 2;
+  int batch_size = qd_defaults().loop.batch_size;
+  int initial_batches = qd_defaults().loop.initial_batches;
   int target_size = 0;  // 0: the task's (1500 navigation, 5000 otherwise) times target_scale
   // a reduced grid scales every task's N_target alike (navigation's 1500 with the others' 5000)
   double target_scale = 1;
-  double alpha = 5e-6;
-  int refill_period = 10;
-  double epsilon = 0.1;
-  int novelty_k = 15;
-  double mutation_eta = 10;
-  double mutation_rate = 0.3;
+  double alpha = qd_defaults().loop.size_control.alpha;
+  int refill_period = qd_defaults().loop.size_control.refill_period;
+  double epsilon = qd_defaults().loop.archive.epsilon;
+  int novelty_k = qd_defaults().loop.archive.k;
+  double mutation_eta = qd_defaults().loop.mutation.eta;
+  double mutation_rate = qd_defaults().loop.mutation.rate;
 
-  // z-score learned and mean-stream descriptors over the container, as the lab's AURORA code
-  // does (qd/descriptor_normalisation.h); false: raw latents and stream means. HC's hand-coded
-  // descriptors are never normalised (neither are the lab's)
-  bool normalise_descriptors = true;
+  // false: raw latents and stream means (qd/variants.h)
+  bool normalise_descriptors = qd_defaults().normalise_descriptors;
 
-  int buffer_size = 200;
-  int relevance_k = 15;
-  int task_period = 10;
+  int buffer_size = qd_defaults().buffer_size;
+  int relevance_k = qd_defaults().relevance_k;
+  int task_period = qd_defaults().task_period;
 
-  int latent_dimension = 10;
-  double learning_rate = 1e-3;
+  int latent_dimension = qd_defaults().encoder.shape.latent;
+  double learning_rate = qd_defaults().encoder.learning_rate;
   // the auto-encoder's training, by default the lab's (qd/nn/conv_autoencoder.h): the training
-  // rows in one batch, up to 10000 epochs, stopped when the validation error's window of 5 has
-  // risen, Adam anew at each training, at most 10000 rows an epoch. "patience" with batch 128,
-  // 50 epochs and no reset is ruda's earlier training (docs/qd-core.md)
-  int encoder_batch_size = 20000;
-  int encoder_max_epochs = 10000;
-  std::string encoder_stopping = "window";  // "window" (the lab's) or "patience"
-  int encoder_window = 5;
-  int encoder_patience = 3;
-  bool encoder_reset_adam = true;
-  int encoder_max_rows = 10000;
-  int encoder_first_gap = 10;
+  // rows in one batch, stopped when the validation error's window has risen, Adam anew at each
+  // training. "patience" with batch 128, 50 epochs and no reset is ruda's earlier training
+  // (docs/qd-core.md)
+  int encoder_batch_size = qd_defaults().encoder.batch_size;
+  int encoder_max_epochs = qd_defaults().encoder.max_epochs;
+  // "window" (the lab's) or "patience"
+  std::string encoder_stopping = early_stopping_name(qd_defaults().encoder.stopping);
+  int encoder_window = qd_defaults().encoder.window;
+  int encoder_patience = qd_defaults().encoder.patience;
+  bool encoder_reset_adam = qd_defaults().encoder.reset_optimiser;
+  int encoder_max_rows = qd_defaults().encoder.max_rows;
+  int encoder_first_gap = qd_defaults().loop.encoder_first_gap;
 
   // navigation: at the end, also score by re-simulating every action from the robot's real
   // state, and report how far that and composing stored displacements disagree
@@ -96,7 +93,8 @@ struct RunConfig {
   Variant variant_kind() const { return parse_variant(variant); }
   bool on_dart() const { return engine == "dart"; }
   std::size_t resolved_target() const;
-  LoopConfig loop_config() const;
+  // the QD core's settings of this run: the variant, its loop and its parts (qd/variants.h)
+  VariantConfig variant_config() const;
 };
 
 // reads a JSON config file onto `config`; throws std::invalid_argument or std::runtime_error

@@ -28,14 +28,14 @@ TEST(RunConfigTest, DefaultsAreThePapers) {
   EXPECT_EQ(c.resolved_target(), 5000u);
   c.task = "navigation";
   EXPECT_EQ(c.resolved_target(), 1500u);
-  LoopConfig l = c.loop_config();
-  EXPECT_EQ(l.mutation.eta, 10);
-  EXPECT_EQ(l.mutation.rate, 0.3);
-  EXPECT_EQ(l.archive.k, 15);
-  // z-scored descriptors keep their scale at encoder updates; raw latents need the rescale
-  EXPECT_FALSE(l.rescale_threshold_at_encoder_update);
-  c.normalise_descriptors = false;
-  EXPECT_TRUE(c.loop_config().rescale_threshold_at_encoder_update);
+  const VariantConfig v = c.variant_config();
+  EXPECT_EQ(v.loop.mutation.eta, 10);
+  EXPECT_EQ(v.loop.mutation.rate, 0.3);
+  EXPECT_EQ(v.loop.archive.k, 15);
+  EXPECT_EQ(v.loop.size_control.target, 1500u);
+  EXPECT_EQ(v.hand_coded_dimension, 2);  // navigation's final (x, y)
+  EXPECT_EQ(v.encoder.shape.latent, 10);
+  EXPECT_EQ(parse_variant(c.variant), Variant::kRuda);
 }
 
 TEST(RunConfigTest, TargetScaleScalesEachTasksTarget) {
@@ -45,7 +45,7 @@ TEST(RunConfigTest, TargetScaleScalesEachTasksTarget) {
   EXPECT_EQ(c.resolved_target(), 250u);
   c.task = "navigation";
   EXPECT_EQ(c.resolved_target(), 75u);
-  EXPECT_EQ(c.loop_config().size_control.target, 75u);
+  EXPECT_EQ(c.variant_config().loop.size_control.target, 75u);
   c.target_scale = 1e-9;  // never an empty target
   EXPECT_EQ(c.resolved_target(), 1u);
   c.target_size = 40;  // an explicit size wins
