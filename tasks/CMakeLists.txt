@@ -1,7 +1,8 @@
 # tasks/ binds the simulation (engine/) to the QD code (qd/), a target per room:
 # hexapod/ (the robot's QD and downstream tasks, grids, scorer), run/ (a run's configuration,
 # lifecycle and folder), analysis/ (statistics and figures across runs), compare/ (MuJoCo
-# against DART), render/ (elites to video)
+# against DART), render/ (elites to video), bench/ (the benchmarks of the QD core, the encoder
+# and rendering), explore/ (the explorer's pages)
 add_library(ruda_hexapod STATIC
   hexapod/downstream_task.cc
   hexapod/hand_coded_grids.cc
@@ -17,15 +18,14 @@ add_library(ruda_run STATIC
   run/elite_selection.cc
   run/experiment.cc
   run/npy.cc
-  run/qd_benchmark.cc
-  run/encoder_benchmark.cc
   run/run_config.cc
+  run/archive_folder.cc
   run/run_folder.cc
   run/run_records.cc
   run/slurm_array.cc
   run/sweep.cc
 )
-target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_variants ruda_mpi ruda_dart_client ruda_bench)
+target_link_libraries(ruda_run PUBLIC ruda_hexapod ruda_variants ruda_mpi ruda_dart_client)
 
 # the paper's claims (analysis/paper_claims.json) are compiled in, so an installed ruda has them
 file(READ analysis/paper_claims.json RUDA_PAPER_CLAIMS)
@@ -53,9 +53,15 @@ add_library(ruda_compare STATIC
 target_link_libraries(ruda_compare PUBLIC ruda_hexapod ruda_analysis ruda_dart_client ruda_bench)
 
 # elites to video: the rendering library is linked only by what renders
-add_library(ruda_tasks_render STATIC render/elite_render.cc render/render_benchmark.cc
-                                     render/side_by_side.cc)
+add_library(ruda_tasks_render STATIC render/elite_render.cc render/side_by_side.cc)
 target_link_libraries(ruda_tasks_render PUBLIC ruda_run ruda_render ruda_bench)
+
+# the benchmarks of what tasks/ binds (ruda bench --qd, --encoder, --render): the QD core's
+# costs on real evaluations, the auto-encoder's training, rendering; the engine's own benchmarks
+# are engine/bench's
+add_library(ruda_tasks_bench STATIC bench/encoder_benchmark.cc bench/qd_benchmark.cc
+                                    bench/render_benchmark.cc)
+target_link_libraries(ruda_tasks_bench PUBLIC ruda_run ruda_tasks_render ruda_bench)
 
 # the explorer (ruda explore): HTML pages of runs and sweeps; the pages' own HTML, CSS and
 # JavaScript (explore/page/) are compiled in, so an installed ruda has them

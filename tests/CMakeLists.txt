@@ -84,6 +84,7 @@ add_executable(tasks_tests
   tasks/analysis/claims_test.cc
   tasks/analysis/gnuplot_test.cc
   tasks/analysis/statistics_test.cc
+  tasks/bench/qd_benchmark_test.cc
   tasks/compare/compare_report_test.cc
   tasks/compare/comparison_statistics_test.cc
   tasks/hexapod/downstream_task_test.cc
@@ -94,14 +95,15 @@ add_executable(tasks_tests
   tasks/run/elite_selection_test.cc
   tasks/run/experiment_test.cc
   tasks/run/numerical_faults_test.cc
-  tasks/run/qd_benchmark_test.cc
   tasks/run/run_config_test.cc
+  tasks/run/archive_folder_test.cc
   tasks/run/run_folder_test.cc
   tasks/run/slurm_array_test.cc
   tasks/run/sweep_test.cc
 )
 target_include_directories(tasks_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(tasks_tests PRIVATE ruda_run ruda_analysis ruda_compare GTest::gtest_main)
+target_link_libraries(tasks_tests PRIVATE ruda_run ruda_analysis ruda_compare ruda_tasks_bench
+                                          GTest::gtest_main)
 gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800
                      ENVIRONMENT "${DART_MODULE_ENVIRONMENT}")
 

@@ -16,7 +16,7 @@ add_executable(ruda
 )
 target_include_directories(ruda PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ruda PRIVATE ruda_run ruda_analysis ruda_compare ruda_tasks_render ruda_explore
-                                   ruda_bench CLI11::CLI11)
+                                   ruda_bench ruda_tasks_bench CLI11::CLI11)
 # the binary sits in build/, next to models/ one level up in the source tree
 set_target_properties(ruda PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

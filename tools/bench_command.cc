@@ -27,29 +27,9 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
       measure_throughput(m, o.threads, o.seconds, o.seed, o.testspeed ? o.model : std::string(),
                          [&](double f) { progress.update(100 * f); });
   if (o.json) {
-    nlohmann::json j = {{"steps_per_s", r.steps_per_s},
-                        {"evals_per_s", r.evals_per_s},
-                        {"threads", r.threads},
-                        {"timestep", r.timestep},
-                        {"contacts_per_step", r.contacts_per_step},
-                        {"solver_iterations_per_step", r.solver_iterations},
-                        {"mj_step_steps_per_s", r.mj_step_steps_per_s},
-                        {"mj_step_contacts_per_step", r.mj_step_contacts_per_step},
-                        {"mj_step_solver_iterations_per_step", r.mj_step_solver_iterations},
-                        {"ratio_to_mj_step", r.ratio_to_mj_step()},
-                        {"bare_steps_per_s", r.bare_steps_per_s},
-                        {"bare_solver_iterations_per_step", r.bare_solver_iterations},
-                        {"bare_contacts_per_step", r.bare_contacts_per_step},
-                        {"ratio_to_bare", r.ratio()},
-                        {"neutral_steps_per_s", r.neutral_steps_per_s},
-                        {"neutral_contacts_per_step", r.neutral_contacts_per_step},
-                        {"neutral_ratio_to_bare", r.neutral_ratio()},
-                        {"rounds", r.rounds},
-                        {"testspeed_steps_per_s", r.testspeed_steps_per_s},
-                        {"humanoid_testspeed_steps_per_s", r.humanoid_testspeed_steps_per_s},
-                        {"evaluations", r.evaluations},
-                        {"mujoco_version", mujoco_version()},
-                        {"machine", machine_description()}};
+    nlohmann::json j = r;
+    j["mujoco_version"] = mujoco_version();
+    j["machine"] = machine_description();
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -78,23 +58,6 @@ int run_throughput(const BenchOptions& o, const mjModel* m) {
   return 0;
 }
 
-nlohmann::json row_to_json(const ConvergenceRow& r) {
-  auto st = [](const ErrorStats& e) {
-    return nlohmann::json{{"median", e.median}, {"p90", e.p90}};
-  };
-  return {{"timestep", r.timestep},
-          {"steps_per_s", r.steps_per_s},
-          {"evals_per_s", r.evals_per_s},
-          {"invalid", r.invalid},
-          {"xy_error_0_5s", st(r.xy_early)},
-          {"xy_error", st(r.xy)},
-          {"yaw_error", st(r.yaw)},
-          {"duty_error", st(r.duty)},
-          {"ks_distance", r.ks_distance},
-          {"ks_duty", r.ks_duty},
-          {"standing_height", r.standing_height}};
-}
-
 void print_row(const char* label, const ConvergenceRow& r) {
   std::printf(
       "| %s | %.4f / %.4f | %.3f / %.3f | %.2f / %.2f | %.3f / %.3f | %.3f | %.3f | %.4f | %d | "
@@ -110,16 +73,7 @@ int run_convergence(const BenchOptions& o, const mjModel* m) {
       run_convergence_study(m, o.timesteps, o.reference, o.controllers, o.seed, o.threads,
                             [&](double f) { progress.update(100 * f); });
   if (o.json) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& r : s.rows) rows.push_back(row_to_json(r));
-    std::cout << nlohmann::json{{"reference_timestep", s.reference_timestep},
-                                {"controllers", s.controllers},
-                                {"reference_invalid", s.reference_invalid},
-                                {"reference_standing_height", s.reference_standing_height},
-                                {"floor", row_to_json(s.floor)},
-                                {"rows", rows}}
-                     .dump(2)
-              << "\n";
+    std::cout << nlohmann::json(s).dump(2) << "\n";
     return 0;
   }
   std::printf(

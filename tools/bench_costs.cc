@@ -6,34 +6,15 @@
 #include <thread>
 
 #include "engine/util/progress.h"
-#include "tasks/render/render_benchmark.h"
-#include "tasks/run/encoder_benchmark.h"
-#include "tasks/run/qd_benchmark.h"
+#include "tasks/bench/encoder_benchmark.h"
+#include "tasks/bench/qd_benchmark.h"
+#include "tasks/bench/render_benchmark.h"
 #include "tools/bench_options.h"
 
 namespace ruda {
 namespace {
 
 const std::vector<int> kScalingCores = {2, 32, 128, 512, 2048};
-
-nlohmann::json scaling_json(const std::vector<ScalingRow>& rows) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const ScalingRow& row : rows) {
-    out.push_back({{"cores", row.cores},
-                   {"run_s", row.run_s},
-                   {"serial_share", row.serial_share},
-                   {"protocol_s", row.protocol_s},
-                   {"runs_at_once", row.runs_at_once},
-                   {"cores_per_run", row.cores_per_run}});
-  }
-  return out;
-}
-
-nlohmann::json archive_costs_json(const ArchiveCosts& c) {
-  return {{"normalisation_fit_s", c.normalisation_fit_s},
-          {"insert_batch_s", c.insert_batch_s},
-          {"refill_s", c.refill_s}};
-}
 
 void print_archive_costs(const char* label, const QdBenchmarkReport& r, const ArchiveCosts& c) {
   std::printf("%s archive:\n", label);
@@ -56,29 +37,9 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
   QdBenchmarkReport r = run_qd_benchmark(m, o.threads, o.archive_size, o.seed,
                                          [&](double f) { progress.update(100 * f); });
   if (o.json) {
-    std::cout << nlohmann::json{{"archive_size", r.archive_size},
-                                {"offspring", r.offspring},
-                                {"buffer_size", r.buffer_size},
-                                {"threads", r.threads},
-                                {"evals_per_s", r.evals_per_s},
-                                {"euclidean", archive_costs_json(r.euclidean)},
-                                {"relevance", archive_costs_json(r.relevance)},
-                                {"first_training_s", r.first_training_s},
-                                {"first_training_epochs", r.first_training_epochs},
-                                {"update_training_s", r.update_training_s},
-                                {"update_training_epochs", r.update_training_epochs},
-                                {"iterations", r.iterations},
-                                {"encoder_updates", r.encoder_updates},
-                                {"projected_run_s", r.projected_run_s},
-                                {"simulation_s", r.simulation_s},
-                                {"archive_s", r.archive_s},
-                                {"encoder_s", r.encoder_s},
-                                {"simulation_share", r.simulation_share},
-                                {"archive_share", r.archive_share},
-                                {"encoder_share", r.encoder_share},
-                                {"scaling", scaling_json(project_scaling(r, kScalingCores))}}
-                     .dump(2)
-              << "\n";
+    nlohmann::json j = r;
+    j["scaling"] = project_scaling(r, kScalingCores);
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::printf("archive of %d elites, %d threads, simulation %.1f evaluations/s\n", r.archive_size,
@@ -111,32 +72,7 @@ int run_encoder(const BenchOptions& o) {
   const EncoderBenchmarkReport r =
       run_encoder_benchmark(o.rows, o.epochs, o.batch, o.threads, o.seed);
   if (o.json) {
-    nlohmann::json layers = nlohmann::json::array();
-    for (const auto& l : r.profile.layers) {
-      layers.push_back(
-          {{"name", l.name}, {"forward_s", l.forward_s}, {"backward_s", l.backward_s}});
-    }
-    std::cout << nlohmann::json{{"rows", r.rows},
-                                {"epochs", r.epochs},
-                                {"batch", r.batch},
-                                {"threads", r.threads},
-                                {"epoch_s", r.epoch_s},
-                                {"layers", layers},
-                                {"lanes_s", r.profile.lanes_s},
-                                {"packing_s", r.profile.packing_s},
-                                {"batch_gradient_s", r.profile.batch_gradient_s},
-                                {"gradient_sum_s", r.profile.gradient_sum_s},
-                                {"optimiser_s", r.profile.optimiser_s},
-                                {"validation_s", r.profile.validation_s},
-                                {"other_s", r.profile.other_s},
-                                {"total_s", r.profile.total_s},
-                                {"training_gflop", r.profile.training_flop / 1e9},
-                                {"validation_gflop", r.profile.validation_flop / 1e9},
-                                {"gflop_per_s", r.profile.flops_per_s() / 1e9},
-                                {"machine_gemm_gflop_per_s", r.gemm_flops_per_s / 1e9},
-                                {"share_of_gemm_rate", r.gemm_share}}
-                     .dump(2)
-              << "\n";
+    std::cout << nlohmann::json(r).dump(2) << "\n";
     return 0;
   }
   std::printf("%s", nn::format_profile(r.profile).c_str());
@@ -155,22 +91,9 @@ int run_render(const BenchOptions& o, const mjModel* m) {
       run_render_benchmark(m, {{640, 480}, {1280, 720}}, {"draft", "standard", "high"}, o.frames,
                            o.clip_runs, o.seed, [&](double f) { progress.update(100 * f); });
   if (o.json) {
-    nlohmann::json sizes = nlohmann::json::array();
-    for (const auto& s : r.sizes) {
-      sizes.push_back({{"quality", s.quality},
-                       {"width", s.width},
-                       {"height", s.height},
-                       {"frames", s.frames},
-                       {"frames_per_s", s.frames_per_s}});
-    }
-    std::cout << nlohmann::json{{"render", sizes},
-                                {"clip_frames", r.clip_frames},
-                                {"clip_runs", r.clip_runs},
-                                {"clip_wall_s", r.clip_wall_s},
-                                {"clip_frames_per_s", r.clip_frames_per_s},
-                                {"machine", machine_description()}}
-                     .dump(2)
-              << "\n";
+    nlohmann::json j = r;
+    j["machine"] = machine_description();
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::printf("offscreen rendering (OSMesa, %s): draw + caption + read back, median of %d frames\n",

@@ -10,9 +10,9 @@
 #include "engine/mujoco_model.h"
 #include "engine/random_genomes.h"
 #include "engine/util/number_format.h"
+#include "tasks/run/archive_folder.h"
 #include "tasks/run/elite_selection.h"
 #include "tasks/run/run_config.h"
-#include "tasks/run/run_folder.h"
 #include "tools/commands.h"
 
 namespace ruda {

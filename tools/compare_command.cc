@@ -12,6 +12,7 @@
 #include "engine/util/progress.h"
 #include "tasks/compare/compare_report.h"
 #include "tasks/render/side_by_side.h"
+#include "tasks/run/run_folder.h"
 #include "tools/commands.h"
 
 namespace ruda {

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/util/atomic_file.h"
 #include "engine/util/progress.h"
 #include "engine/util/text_quoting.h"
 #include "tasks/run/experiment.h"
@@ -65,51 +64,6 @@ class RunDisplay {
   std::chrono::steady_clock::time_point last_{};
 };
 
-// a folder that can take a new run: absent (created) or empty, and writable
-void prepare_folder(const std::string& dir) {
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir)) throw std::runtime_error(dir + " exists and is not a folder");
-    // a run killed while writing its first file leaves only a temporary: nothing to keep
-    bool only_temporaries = true;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      only_temporaries &=
-          entry.is_regular_file() && is_atomic_temporary(entry.path().filename().string());
-    }
-    if (only_temporaries) remove_atomic_temporaries(dir);
-    if (!fs::is_empty(dir)) {
-      throw std::runtime_error(dir +
-                               " exists and is not empty (resume it with --resume, or "
-                               "choose another --out)");
-    }
-  } else {
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
-  }
-  if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
-}
-
-// a resumed run's configuration, once what a kill in the middle of a write left behind is
-// removed; false when the run has finished already
-bool read_resumed_config(const std::string& dir, RunConfig& config) {
-  const std::string saved = (fs::path(dir) / "config.json").string();
-  if (!fs::exists(saved)) {
-    // only a temporary config.json: killed while starting, before anything worth keeping
-    const bool killed_starting = fs::is_directory(dir) && remove_atomic_temporaries(dir) > 0;
-    throw std::runtime_error(dir + " is not a run folder (no config.json" +
-                             (killed_starting ? ": it was killed while starting; start it "
-                                                "again with --out " +
-                                                    dir + ")"
-                                              : ")"));
-  }
-  read_config_file(saved, config);
-  if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
-  // what a kill in the middle of a write left behind (a checkpoint's is ~20 MB), in the archive,
-  // videos/ and anywhere else below the run
-  remove_atomic_temporaries(dir, true);
-  return !fs::exists(fs::path(dir) / "summary.json");
-}
-
 // a new run's configuration: the --config file, then the options given
 RunConfig new_run_config(const RunOptions& o) {
   RunConfig config;
@@ -131,7 +85,7 @@ int run_experiment(const RunOptions& o) {
   std::string dir;
   if (!o.resume.empty()) {
     dir = o.resume;
-    if (!read_resumed_config(dir, config)) {
+    if (!RunFolder(dir).read_resumed_config(config)) {
       std::printf("%s: finished already; nothing to do\n", dir.c_str());
       return 0;
     }
@@ -144,7 +98,7 @@ int run_experiment(const RunOptions& o) {
   // load (before touching the folder, so a bad model leaves nothing behind)
   Experiment experiment(config, dir);
   if (o.resume.empty()) {
-    prepare_folder(dir);
+    RunFolder(dir).prepare_new();
     experiment.start();
   } else {
     experiment.resume();

@@ -129,4 +129,27 @@ ConvergenceStudy run_convergence_study(const mjModel* m, const std::vector<doubl
   return study;
 }
 
+void to_json(nlohmann::json& j, const ConvergenceRow& r) {
+  j = {{"timestep", r.timestep},
+       {"steps_per_s", r.steps_per_s},
+       {"evals_per_s", r.evals_per_s},
+       {"invalid", r.invalid},
+       {"xy_error_0_5s", r.xy_early},
+       {"xy_error", r.xy},
+       {"yaw_error", r.yaw},
+       {"duty_error", r.duty},
+       {"ks_distance", r.ks_distance},
+       {"ks_duty", r.ks_duty},
+       {"standing_height", r.standing_height}};
+}
+
+void to_json(nlohmann::json& j, const ConvergenceStudy& s) {
+  j = {{"reference_timestep", s.reference_timestep},
+       {"controllers", s.controllers},
+       {"reference_invalid", s.reference_invalid},
+       {"reference_standing_height", s.reference_standing_height},
+       {"floor", s.floor},
+       {"rows", s.rows}};
+}
+
 }  // namespace ruda

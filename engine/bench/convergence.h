@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 namespace ruda {
@@ -45,6 +46,11 @@ struct ConvergenceStudy {
   ConvergenceRow floor;              // reference / 2 against the reference
   std::vector<ConvergenceRow> rows;  // in the order of the timesteps asked for
 };
+
+// `ruda bench --convergence --json`'s objects
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ErrorStats, median, p90)
+void to_json(nlohmann::json& j, const ConvergenceRow& r);
+void to_json(nlohmann::json& j, const ConvergenceStudy& s);
 
 // runs `controllers` random genomes (batch `seed`) at reference_dt, reference_dt / 2 and each
 // timestep, on copies of m; progress gets the fraction of work done. throws MujocoError for a

@@ -208,4 +208,28 @@ ThroughputReport measure_throughput(const mjModel* m, int threads, double second
   return rep;
 }
 
+void to_json(nlohmann::json& j, const ThroughputReport& r) {
+  j = {{"steps_per_s", r.steps_per_s},
+       {"evals_per_s", r.evals_per_s},
+       {"threads", r.threads},
+       {"timestep", r.timestep},
+       {"contacts_per_step", r.contacts_per_step},
+       {"solver_iterations_per_step", r.solver_iterations},
+       {"mj_step_steps_per_s", r.mj_step_steps_per_s},
+       {"mj_step_contacts_per_step", r.mj_step_contacts_per_step},
+       {"mj_step_solver_iterations_per_step", r.mj_step_solver_iterations},
+       {"ratio_to_mj_step", r.ratio_to_mj_step()},
+       {"bare_steps_per_s", r.bare_steps_per_s},
+       {"bare_solver_iterations_per_step", r.bare_solver_iterations},
+       {"bare_contacts_per_step", r.bare_contacts_per_step},
+       {"ratio_to_bare", r.ratio()},
+       {"neutral_steps_per_s", r.neutral_steps_per_s},
+       {"neutral_contacts_per_step", r.neutral_contacts_per_step},
+       {"neutral_ratio_to_bare", r.neutral_ratio()},
+       {"rounds", r.rounds},
+       {"testspeed_steps_per_s", r.testspeed_steps_per_s},
+       {"humanoid_testspeed_steps_per_s", r.humanoid_testspeed_steps_per_s},
+       {"evaluations", r.evaluations}};
+}
+
 }  // namespace ruda

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ struct ThroughputReport {
     return bare_steps_per_s > 0 ? neutral_steps_per_s / bare_steps_per_s : 0;
   }
 };
+
+// `ruda bench --json`'s object: every figure, the ratios with them
+void to_json(nlohmann::json& j, const ThroughputReport& r);
 
 // MuJoCo's humanoid as Debian's libmujoco-samples installs it
 inline constexpr const char* kHumanoidModel = "/usr/share/mujoco/model/humanoid/humanoid.xml";

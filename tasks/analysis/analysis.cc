@@ -11,6 +11,7 @@
 #include "engine/util/atomic_file.h"
 #include "tasks/analysis/analysis_parts.h"
 #include "tasks/analysis/gnuplot.h"
+#include "tasks/run/run_folder.h"
 #include "tasks/run/run_records.h"
 
 namespace ruda {
@@ -66,10 +67,10 @@ AnalysisSummary analyze_finished_runs(const std::vector<std::string>& dirs,
   refuse_repeated_folders(dirs);
   std::vector<std::string> finished, missing;
   for (const auto& d : dirs) {
-    const fs::path dir(d);
-    if (!fs::exists(dir)) {
+    const RunFolder run(d);
+    if (!fs::exists(run.path())) {
       missing.push_back(d + " (not started)");
-    } else if (fs::exists(dir / "config.json") && !fs::exists(dir / "summary.json")) {
+    } else if (run.is_run() && !run.finished()) {
       missing.push_back(d + " (unfinished)");
     } else {
       finished.push_back(d);  // or not a run folder at all, which read_run_records refuses

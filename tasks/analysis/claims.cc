@@ -297,62 +297,63 @@ json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(); }
 
 }  // namespace
 
+void to_json(json& j, const GroupValues& g) {
+  j = {{"task", g.task},
+       {"variant", g.variant},
+       {"metric", g.metric},
+       {"runs", g.values.size()},
+       {"median", number_or_null(g.median)},
+       {"q25", number_or_null(g.q25)},
+       {"q75", number_or_null(g.q75)},
+       {"values", g.values}};
+}
+
+void to_json(json& j, const PairTest& t) {
+  j = {{"task", t.task},
+       {"metric", t.metric},
+       {"greater", t.greater},
+       {"lesser", t.lesser},
+       {"n_greater", t.n_greater},
+       {"n_lesser", t.n_lesser},
+       {"median_greater", number_or_null(t.median_greater)},
+       {"median_lesser", number_or_null(t.median_lesser)},
+       {"u", t.u},
+       {"p", t.p},
+       {"p_adjusted", t.p_adjusted},
+       {"method", t.exact ? "exact" : "normal"},
+       {"direction", t.direction > 0   ? "as claimed"
+                     : t.direction < 0 ? "opposite"
+                                       : "even"}};
+}
+
+void to_json(json& j, const ClaimResult& r) {
+  const Claim& c = r.claim;
+  json metrics = json::array();
+  for (const auto& m : c.metrics) metrics.push_back(metric_json(m));
+  j = {{"id", c.id},
+       {"section", c.section},
+       {"text", c.text},
+       {"tasks", c.tasks},
+       {"metrics", metrics},
+       {"greater", c.greater},
+       {"lesser", c.lesser},
+       {"threshold", c.threshold},
+       {"threshold_reported", c.threshold_reported},
+       {"status", claim_status_name(r.status)},
+       {"p", number_or_null(r.p)},
+       {"p_adjusted", number_or_null(r.p_adjusted)},
+       {"pairs_as_claimed", r.agreeing},
+       {"pairs", r.pairs},
+       {"reachable_p", number_or_null(r.reachable_p)},
+       {"seeds_needed", r.seeds_needed},
+       {"complete", r.complete},
+       {"missing", r.missing},
+       {"groups", r.groups}};
+}
+
 json claims_json(const std::vector<ClaimResult>& results) {
   json list = json::array();
-  for (const ClaimResult& r : results) {
-    const Claim& c = r.claim;
-    json metrics = json::array();
-    for (const auto& m : c.metrics) metrics.push_back(metric_json(m));
-    json groups = json::array();
-    for (const auto& g : r.groups) {
-      groups.push_back({{"task", g.task},
-                        {"variant", g.variant},
-                        {"metric", g.metric},
-                        {"runs", g.values.size()},
-                        {"median", number_or_null(g.median)},
-                        {"q25", number_or_null(g.q25)},
-                        {"q75", number_or_null(g.q75)},
-                        {"values", g.values}});
-    }
-    json pairs = json::array();
-    for (const auto& t : r.pairs) {
-      pairs.push_back({{"task", t.task},
-                       {"metric", t.metric},
-                       {"greater", t.greater},
-                       {"lesser", t.lesser},
-                       {"n_greater", t.n_greater},
-                       {"n_lesser", t.n_lesser},
-                       {"median_greater", number_or_null(t.median_greater)},
-                       {"median_lesser", number_or_null(t.median_lesser)},
-                       {"u", t.u},
-                       {"p", t.p},
-                       {"p_adjusted", t.p_adjusted},
-                       {"method", t.exact ? "exact" : "normal"},
-                       {"direction", t.direction > 0   ? "as claimed"
-                                     : t.direction < 0 ? "opposite"
-                                                       : "even"}});
-    }
-    json missing = r.missing;
-    list.push_back({{"id", c.id},
-                    {"section", c.section},
-                    {"text", c.text},
-                    {"tasks", c.tasks},
-                    {"metrics", metrics},
-                    {"greater", c.greater},
-                    {"lesser", c.lesser},
-                    {"threshold", c.threshold},
-                    {"threshold_reported", c.threshold_reported},
-                    {"status", claim_status_name(r.status)},
-                    {"p", number_or_null(r.p)},
-                    {"p_adjusted", number_or_null(r.p_adjusted)},
-                    {"pairs_as_claimed", r.agreeing},
-                    {"pairs", pairs},
-                    {"reachable_p", number_or_null(r.reachable_p)},
-                    {"seeds_needed", r.seeds_needed},
-                    {"complete", r.complete},
-                    {"missing", missing},
-                    {"groups", groups}});
-  }
+  for (const ClaimResult& r : results) list.push_back(r);
   return list;
 }
 

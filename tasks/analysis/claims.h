@@ -83,6 +83,10 @@ double smallest_rank_sum_p(std::size_t n_a, std::size_t n_b);
 // p < threshold: the smallest n with pairs * 2 / C(2n, n) < threshold
 int seeds_needed(std::size_t pairs, double threshold);
 
+// claims.json's objects: a claim's result, its pairs and groups
+void to_json(nlohmann::json& j, const GroupValues& g);
+void to_json(nlohmann::json& j, const PairTest& t);
+void to_json(nlohmann::json& j, const ClaimResult& r);
 // claims.json: a list with one object per claim
 nlohmann::json claims_json(const std::vector<ClaimResult>& results);
 

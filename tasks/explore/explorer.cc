@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "engine/util/output_folder.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 
@@ -22,7 +23,7 @@ ExploreReport explore(const ExploreOptions& o) {
   if (o.videos < -1) throw std::invalid_argument("--videos must be 0 or more");
   o.render.validate();
   const bool sweep = is_sweep_folder(o.source);
-  if (!sweep && !fs::exists(fs::path(o.source) / "config.json")) {
+  if (!sweep && !RunFolder(o.source).is_run()) {
     throw std::runtime_error(o.source + " is neither a run folder (config.json) nor a sweep " +
                              "folder (runs/)");
   }

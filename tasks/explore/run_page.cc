@@ -9,12 +9,13 @@
 #include "engine/mujoco_model.h"
 #include "engine/render/offscreen_renderer.h"
 #include "engine/util/atomic_file.h"
-#include "engine/util/file_read.h"
 #include "engine/util/csv_table.h"
+#include "engine/util/file_read.h"
 #include "tasks/explore/descriptor_projection.h"
 #include "tasks/explore/js_literal.h"
 #include "tasks/explore/page_assets.h"
 #include "tasks/hexapod/hexapod_scorer.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -127,9 +128,10 @@ RunPageData run_page_data(const RunRecord& record, const std::vector<std::size_t
   js += "\"task\":" + js_string(record.config.task) + ",\n";
   js += "\"variant\":" + js_string(record.config.variant) + ",\n";
   js += "\"back_link\":" + js_string(back_link) + ",\n";
-  js += "\"summary\":" + json_file_literal(dir / "summary.json") + ",\n";
-  js += "\"config\":" + json_file_literal(dir / "config.json") + ",\n";
-  js += "\"progress\":" + progress_literal(dir / "progress.csv") + ",\n";
+  const RunFolder run(dir);
+  js += "\"summary\":" + json_file_literal(run.summary()) + ",\n";
+  js += "\"config\":" + json_file_literal(run.config()) + ",\n";
+  js += "\"progress\":" + progress_literal(run.progress()) + ",\n";
   js += "\"projection\":{\"method\":" + js_string(projection.method) +
         ",\"x_label\":" + js_string(projection.x_label) +
         ",\"y_label\":" + js_string(projection.y_label) +

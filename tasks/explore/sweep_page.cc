@@ -9,6 +9,7 @@
 #include "engine/util/file_read.h"
 #include "tasks/explore/js_literal.h"
 #include "tasks/explore/page_assets.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -99,9 +100,9 @@ std::string text_literal(const fs::path& path) {
 std::string run_row(const fs::path& run, const std::string& name, const std::string& page,
                     const std::string& why) {
   nlohmann::json config = nlohmann::json::object(), summary = nlohmann::json::object();
-  if (auto t = read_file_if_readable((run / "config.json").string()))
+  if (auto t = read_file_if_readable(RunFolder(run).config().string()))
     config = nlohmann::json::parse(*t, nullptr, false);
-  if (auto t = read_file_if_readable((run / "summary.json").string()))
+  if (auto t = read_file_if_readable(RunFolder(run).summary().string()))
     summary = nlohmann::json::parse(*t, nullptr, false);
   auto text = [](const nlohmann::json& j, const char* key) {
     return j.is_object() && j.contains(key) ? j[key].dump() : std::string("null");
@@ -118,7 +119,7 @@ std::string run_row(const fs::path& run, const std::string& name, const std::str
 std::string write_run_pages(const fs::path& sweep, const fs::path& out,
                             const RunPageOptions& run_options, SweepPageReport& report) {
   const auto runs = sorted_entries(sweep / "runs", [](const fs::directory_entry& e) {
-    return e.is_directory() && fs::exists(e.path() / "config.json");
+    return e.is_directory() && RunFolder(e.path()).is_run();
   });
   RunPageOptions options = run_options;
   options.back_link = "../../index.html";
@@ -126,9 +127,9 @@ std::string write_run_pages(const fs::path& sweep, const fs::path& out,
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const fs::path run = sweep / "runs" / runs[k];
     std::string page, why;
-    if (!fs::exists(run / "summary.json")) {
+    if (!RunFolder(run).finished()) {
       why = "unfinished (no summary.json)";
-    } else if (!fs::exists(run / "archive" / "index.json")) {
+    } else if (!fs::exists(RunFolder(run).archive_index())) {
       why = "no archive";
     } else {
       RunPageReport r = write_run_page(run.string(), (out / "runs" / runs[k]).string(), options);
@@ -147,7 +148,7 @@ std::string write_run_pages(const fs::path& sweep, const fs::path& out,
 bool is_sweep_folder(const std::string& dir) {
   const fs::path d(dir);
   std::error_code ec;
-  return fs::is_directory(d / "runs", ec) && !fs::exists(d / "config.json", ec);
+  return fs::is_directory(d / "runs", ec) && !RunFolder(d).is_run();
 }
 
 SweepPageReport write_sweep_page(const std::string& sweep_dir, const std::string& out_dir,

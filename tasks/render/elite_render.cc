@@ -19,6 +19,7 @@
 #include "engine/util/number_format.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/run/run_config.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -223,12 +224,10 @@ RenderOutputs plan_render_outputs(const std::string& out, const std::vector<Rend
 std::vector<RenderItem> render_items_from_run(const std::string& dir,
                                               const EliteSelection& selection, std::uint64_t seed,
                                               RunConfig* run_config) {
-  const fs::path config_path = fs::path(dir) / "config.json";
-  if (!fs::exists(config_path)) {
-    throw std::runtime_error(dir + " is not a run folder (no config.json)");
-  }
+  const RunFolder folder(dir);
+  if (!folder.is_run()) throw std::runtime_error(dir + " is not a run folder (no config.json)");
   RunConfig config;
-  read_config_file(config_path.string(), config);
+  read_config_file(folder.config().string(), config);
   const TaskKind task = config.task_kind();
   const ArchiveRecords archive = read_archive_folder(dir);
   if (config.model.empty()) config.model = default_model_path();

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "tasks/hexapod/qd_tasks.h"
-#include "tasks/run/run_folder.h"
+#include "tasks/run/archive_folder.h"
 
 namespace ruda {
 

@@ -22,8 +22,8 @@
 #include "engine/util/number_format.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
 #include "tasks/hexapod/navigation_resimulation.h"
+#include "tasks/run/archive_folder.h"
 #include "tasks/run/checkpoint.h"
-#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -158,7 +158,7 @@ std::unique_ptr<Evaluator> make_run_evaluator(const RunConfig& c, const mjModel*
 
 Experiment::Experiment(RunConfig config, std::string dir)
     : config_(std::move(config)),
-      dir_(std::move(dir)),
+      folder_(std::move(dir)),
       variant_(config_.variant_kind()),
       qd_task_(make_qd_task(config_.task_kind())) {
   config_.validate();
@@ -183,16 +183,16 @@ Experiment::Experiment(RunConfig config, std::string dir)
 Experiment::~Experiment() = default;
 
 void Experiment::start() {
-  write_run_file(dir_, "config.json", config_.to_json().dump(2) + "\n");
-  write_run_file(dir_, "progress.csv", progress_header_with_qd_metrics());
+  folder_.write(RunFolder::kConfig, config_.to_json().dump(2) + "\n");
+  folder_.write(RunFolder::kProgress, progress_header_with_qd_metrics());
 }
 
 void Experiment::resume() {
-  const fs::path ckpt = fs::path(dir_) / "checkpoint.bin";
-  const fs::path progress = fs::path(dir_) / "progress.csv";
+  const fs::path ckpt = folder_.checkpoint();
+  const fs::path progress = folder_.progress();
   if (!fs::exists(ckpt)) {
     // killed before the first checkpoint: start over with the saved config
-    write_run_file(dir_, "progress.csv", progress_header_with_qd_metrics());
+    folder_.write(RunFolder::kProgress, progress_header_with_qd_metrics());
     return;
   }
   CheckpointData d = decode_checkpoint(read_file(ckpt.string()), ckpt.string());
@@ -255,12 +255,12 @@ void Experiment::checkpoint() {
     d.encoder_trained = parts_.learned->ready();
     d.encoder = parts_.encoder->state();
   }
-  d.progress_bytes = fs::file_size(fs::path(dir_) / "progress.csv");
+  d.progress_bytes = fs::file_size(folder_.progress());
   d.task_score = task_score_;
   d.container_score = container_score_;
   d.wall_s = wall_before_ + (now_s() - session_start_);
   d.evaluation_s = evaluation_s_;
-  write_run_file(dir_, "checkpoint.bin", encode_checkpoint(d));
+  folder_.write(RunFolder::kCheckpoint, encode_checkpoint(d));
 }
 
 void Experiment::append_progress(const IterationStats& s, bool scored) {
@@ -290,10 +290,10 @@ void Experiment::append_progress(const IterationStats& s, bool scored) {
   }
   row += "\n";
   // one write per line: a reader (or a kill) never sees a partial row in the middle of the file
-  std::ofstream out(fs::path(dir_) / "progress.csv", std::ios::app | std::ios::binary);
+  std::ofstream out(folder_.progress(), std::ios::app | std::ios::binary);
   out << row;
   out.flush();
-  if (!out) throw std::runtime_error("cannot append to " + dir_ + "/progress.csv");
+  if (!out) throw std::runtime_error("cannot append to " + folder_.progress().string());
 }
 
 bool Experiment::run(const std::function<void(const RunProgress&)>& on_iteration,
@@ -327,7 +327,7 @@ bool Experiment::run(const std::function<void(const RunProgress&)>& on_iteration
 
 void Experiment::finish() {
   checkpoint();
-  write_archive_folder(dir_, loop_->archive(),
+  write_archive_folder(folder_.path().string(), loop_->archive(),
                        variant_uses_relevance(variant_) ? parts_.buffer.get() : nullptr);
   const double wall = wall_before_ + now_s() - session_start_;
   nlohmann::json summary = {
@@ -370,7 +370,7 @@ void Experiment::finish() {
     summary["navigation_prediction_error_mean_m"] = r.prediction_error_mean;
     summary["navigation_prediction_error_max_m"] = r.prediction_error_max;
   }
-  write_run_file(dir_, "summary.json", summary.dump(2) + "\n");
+  folder_.write(RunFolder::kSummary, summary.dump(2) + "\n");
 }
 
 std::string default_run_folder(const RunConfig& c) {

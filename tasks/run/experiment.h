@@ -19,6 +19,7 @@
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hexapod_scorer.h"
 #include "tasks/run/run_config.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 
@@ -60,7 +61,7 @@ class Experiment {
   void finish();
 
   RunConfig config_;
-  std::string dir_;
+  RunFolder folder_;
   Variant variant_;
   QdTask qd_task_;
   ModelPtr model_;

@@ -1,53 +1,74 @@
-// What a run writes to its folder, for numpy and pandas.
+// A run folder: the names of what a run writes there and the state they put it in.
 //
-//   config.json      every parameter, resolved
-//   progress.csv     one row per iteration (PROGRESS_COLUMNS)
+//   config.json      every parameter, resolved (written first)
+//   progress.csv     one row per iteration (progress_header's columns, then the QD metrics')
 //   checkpoint.bin   the latest checkpoint (checkpoint.h)
 //   summary.json     the final figures (scores, sizes, counts, throughput, versions, the robot
-//                    revision and leg_joint_signs)
-//   archive/         the final archive: one .npy per field, index.json describing them, and
-//                    archive.csv with the scalar columns
+//                    revision and leg_joint_signs): written last, so it marks a finished run
+//   archive/         the final archive (archive_folder.h)
+//
 // Every file but progress.csv is written atomically (temporary file, then rename); progress.csv
 // is appended one whole line per write and cut back to the checkpoint's length on resume.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <filesystem>
 #include <string>
-#include <vector>
 
-#include "qd/archive.h"
-#include "qd/relevance.h"
-#include "qd/types.h"
+#include "tasks/run/run_config.h"
 
 namespace ruda {
 
-// the header line of progress.csv (with its newline)
-const std::string& progress_header();
-
-// writes archive/ under dir: genomes, descriptors, fitness, poses, duty factor, body
-// orientation, observations, ids, buffer membership, the buffer's descriptors
-void write_archive_folder(const std::string& dir, const Archive& archive,
-                          const RelevanceBuffer* buffer);
-
-// an archive read back from a run folder: the elites in row order (genome, observation,
-// features, fitness, id), their descriptors, and which are in the relevance buffer
-struct ArchiveRecords {
-  std::vector<Individual> elites;
-  RowMatrix descriptors;        // (elites x d)
-  std::vector<bool> in_buffer;  // (elites)
-  // the relevance buffer's own descriptors, members no longer in the archive included (0 rows:
-  // the run has no buffer, or it is empty)
-  RowMatrix buffer_descriptors;
+enum class RunState {
+  kNew,         // absent or empty: a run can start there
+  kStarted,     // config.json and no checkpoint: a resume starts it over from its config
+  kUnfinished,  // a checkpoint and no summary.json: a resume continues from the checkpoint
+  kFinished,    // summary.json
+  kNotARun,     // it holds other files, and no config.json
 };
 
-// reads dir/archive/ as write_archive_folder wrote it; throws std::runtime_error naming what is
-// missing or inconsistent (no archive/ at all: the run has not finished)
-ArchiveRecords read_archive_folder(const std::string& dir);
+// "new", "started", "unfinished", "finished" or "not a run"
+const char* run_state_name(RunState state);
+
+class RunFolder {
+ public:
+  explicit RunFolder(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+  static constexpr const char* kConfig = "config.json";
+  static constexpr const char* kProgress = "progress.csv";
+  static constexpr const char* kCheckpoint = "checkpoint.bin";
+  static constexpr const char* kSummary = "summary.json";
+  static constexpr const char* kArchive = "archive";
+
+  const std::filesystem::path& path() const { return dir_; }
+  std::filesystem::path config() const { return dir_ / kConfig; }
+  std::filesystem::path progress() const { return dir_ / kProgress; }
+  std::filesystem::path checkpoint() const { return dir_ / kCheckpoint; }
+  std::filesystem::path summary() const { return dir_ / kSummary; }
+  std::filesystem::path archive() const { return dir_ / kArchive; }
+  std::filesystem::path archive_index() const { return archive() / "index.json"; }
+
+  RunState state() const;
+  bool is_run() const;    // config.json is there (any state but new and not a run)
+  bool finished() const;  // summary.json is there
+
+  // takes the folder for a new run: creates it, or takes it empty (a start killed while writing
+  // its first file leaves only a temporary, removed); throws std::runtime_error naming why not
+  void prepare_new() const;
+  // reads the configuration of a run to continue, once what a kill in the middle of a write
+  // left behind is removed; false when the run has finished. Throws std::runtime_error for a
+  // folder that is not a run or cannot be written
+  bool read_resumed_config(RunConfig& config) const;
+  // writes text to the file `name` of the run atomically
+  void write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// the header line of progress.csv (with its newline): the loop's columns
+const std::string& progress_header();
 
 // results/NAME-YYYYmmdd-HHMMSS (local time), with -2, -3, ... appended while that exists
 std::string timestamped_folder(const std::string& name);
-
-// writes text to dir/name atomically
-void write_run_file(const std::string& dir, const std::string& name, const std::string& text);
 
 }  // namespace ruda

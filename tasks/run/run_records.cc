@@ -8,6 +8,7 @@
 #include "engine/util/file_read.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -75,15 +76,12 @@ void read_progress(const fs::path& path, RunRecord& r) {
 RunRecord read_run_record(const std::string& dir) {
   RunRecord r;
   r.dir = dir;
-  const fs::path folder(dir);
-  if (!fs::exists(folder / "config.json"))
-    throw std::runtime_error(dir + " is not a run folder (no config.json)");
-  read_config_file((folder / "config.json").string(), r.config);
-  if (!fs::exists(folder / "summary.json")) {
-    throw std::runtime_error(dir + " has not finished (no summary.json)");
-  }
-  read_summary(folder / "summary.json", r);
-  read_progress(folder / "progress.csv", r);
+  const RunFolder folder(dir);
+  if (!folder.is_run()) throw std::runtime_error(dir + " is not a run folder (no config.json)");
+  read_config_file(folder.config().string(), r.config);
+  if (!folder.finished()) throw std::runtime_error(dir + " has not finished (no summary.json)");
+  read_summary(folder.summary(), r);
+  read_progress(folder.progress(), r);
   r.archive = read_archive_folder(dir);
   for (const auto& e : r.archive.elites) {
     r.elite_scores.push_back(elite_task_score(r.config.task_kind(), e));

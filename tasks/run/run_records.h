@@ -8,7 +8,7 @@
 
 #include "tasks/hexapod/qd_tasks.h"
 #include "tasks/run/run_config.h"
-#include "tasks/run/run_folder.h"
+#include "tasks/run/archive_folder.h"
 
 namespace ruda {
 

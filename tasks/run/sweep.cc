@@ -8,6 +8,7 @@
 
 #include "engine/util/child_process.h"
 #include "tasks/run/run_config.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -65,27 +66,27 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
         plan.run_dirs.push_back(dir);
         // a run kept or resumed must be on the engine asked for: a grid is one engine's; and of
         // this robot revision: a grid is one robot's
-        const bool kept = fs::exists(fs::path(dir) / "summary.json") ||
-                          fs::exists(fs::path(dir) / "checkpoint.bin");
-        if (kept && fs::exists(fs::path(dir) / "config.json")) {
-          const int revision = config_file_robot_revision((fs::path(dir) / "config.json").string());
+        const RunFolder run(dir);
+        const bool kept = run.finished() || fs::exists(run.checkpoint());
+        if (kept && run.is_run()) {
+          const int revision = config_file_robot_revision(run.config().string());
           if (revision != kRobotRevision) {
             throw std::invalid_argument(
                 dir + " was run on robot revision " + std::to_string(revision) + ", not " +
                 std::to_string(kRobotRevision) + " (CHANGELOG.md): give the sweep another --out");
           }
         }
-        if (kept && !o.engine.empty() && fs::exists(fs::path(dir) / "config.json")) {
+        if (kept && !o.engine.empty() && run.is_run()) {
           RunConfig c;
-          read_config_file((fs::path(dir) / "config.json").string(), c);
+          read_config_file(run.config().string(), c);
           if (c.engine != o.engine) {
             throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
                                         ": give the sweep another --out");
           }
         }
-        if (fs::exists(fs::path(dir) / "summary.json")) continue;
+        if (run.finished()) continue;
         std::vector<std::string> args = {ruda, "run"};
-        if (fs::exists(fs::path(dir) / "checkpoint.bin")) {
+        if (fs::exists(run.checkpoint())) {
           args.insert(args.end(), {"--resume", dir, "--threads", threads});
         } else {
           fs::remove_all(dir);  // a run that never reached its first checkpoint starts over

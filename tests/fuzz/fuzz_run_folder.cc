@@ -7,8 +7,8 @@
 #include <fstream>
 #include <vector>
 
+#include "tasks/run/archive_folder.h"
 #include "tasks/run/npy.h"
-#include "tasks/run/run_folder.h"
 #include "tests/fuzz/fuzz_target.h"
 
 namespace {

@@ -11,6 +11,7 @@
 #include "engine/util/atomic_file.h"
 #include "engine/util/number_format.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
+#include "tasks/run/archive_folder.h"
 #include "tasks/run/checkpoint.h"
 #include "tasks/run/run_folder.h"
 #include "tests/engine/util/test_files.h"

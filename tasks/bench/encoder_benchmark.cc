@@ -1,4 +1,4 @@
-#include "tasks/run/encoder_benchmark.h"
+#include "tasks/bench/encoder_benchmark.h"
 
 #include <omp.h>
 
@@ -65,4 +65,29 @@ double measure_gemm_rate(int threads) {
   return rates[kRounds / 2];
 }
 
+void to_json(nlohmann::json& j, const EncoderBenchmarkReport& r) {
+  nlohmann::json layers = nlohmann::json::array();
+  for (const auto& l : r.profile.layers) {
+    layers.push_back({{"name", l.name}, {"forward_s", l.forward_s}, {"backward_s", l.backward_s}});
+  }
+  j = {{"rows", r.rows},
+       {"epochs", r.epochs},
+       {"batch", r.batch},
+       {"threads", r.threads},
+       {"epoch_s", r.epoch_s},
+       {"layers", layers},
+       {"lanes_s", r.profile.lanes_s},
+       {"packing_s", r.profile.packing_s},
+       {"batch_gradient_s", r.profile.batch_gradient_s},
+       {"gradient_sum_s", r.profile.gradient_sum_s},
+       {"optimiser_s", r.profile.optimiser_s},
+       {"validation_s", r.profile.validation_s},
+       {"other_s", r.profile.other_s},
+       {"total_s", r.profile.total_s},
+       {"training_gflop", r.profile.training_flop / 1e9},
+       {"validation_gflop", r.profile.validation_flop / 1e9},
+       {"gflop_per_s", r.profile.flops_per_s() / 1e9},
+       {"machine_gemm_gflop_per_s", r.gemm_flops_per_s / 1e9},
+       {"share_of_gemm_rate", r.gemm_share}};
+}
 }  // namespace ruda

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 
 #include "qd/nn/training_profile.h"
 
@@ -19,6 +20,9 @@ struct EncoderBenchmarkReport {
   // training's products (profile.flops_per_s) run at gemm_share of it
   double gemm_flops_per_s = 0, gemm_share = 0;
 };
+
+// `ruda bench --encoder --json`'s object: the profile's parts flattened, GFLOP and GFLOP/s
+void to_json(nlohmann::json& j, const EncoderBenchmarkReport& r);
 
 EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int batch, int threads,
                                              std::uint64_t seed);

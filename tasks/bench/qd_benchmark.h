@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "qd/variants.h"
@@ -58,6 +59,17 @@ struct ScalingRow {
 };
 std::vector<ScalingRow> project_scaling(const QdBenchmarkReport& report,
                                         const std::vector<int>& cores, int protocol_runs = 150);
+
+// `ruda bench --qd --json`'s objects (the scaling rows are added beside the report)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ArchiveCosts, normalisation_fit_s, insert_batch_s, refill_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(QdBenchmarkReport, archive_size, offspring, buffer_size, threads,
+                                   evals_per_s, euclidean, relevance, first_training_s,
+                                   first_training_epochs, update_training_s, update_training_epochs,
+                                   iterations, encoder_updates, projected_run_s, simulation_s,
+                                   archive_s, encoder_s, simulation_share, archive_share,
+                                   encoder_share)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ScalingRow, cores, run_s, serial_share, protocol_s, runs_at_once,
+                                   cores_per_run)
 
 // evaluates `archive_size` + `offspring` random controllers on m, trains the auto-encoder on
 // them, fills an archive and times insertion, refill and training; progress gets 0..1

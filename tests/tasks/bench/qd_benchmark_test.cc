@@ -1,4 +1,4 @@
-#include "tasks/run/qd_benchmark.h"
+#include "tasks/bench/qd_benchmark.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tasks/render/render_benchmark.h"
+#include "tasks/bench/render_benchmark.h"
 
 #include <unistd.h>
 
@@ -95,4 +95,11 @@ RenderBenchmarkReport run_render_benchmark(const mjModel* m,
   return report;
 }
 
+void to_json(nlohmann::json& j, const RenderBenchmarkReport& r) {
+  j = {{"render", r.sizes},
+       {"clip_frames", r.clip_frames},
+       {"clip_runs", r.clip_runs},
+       {"clip_wall_s", r.clip_wall_s},
+       {"clip_frames_per_s", r.clip_frames_per_s}};
+}
 }  // namespace ruda

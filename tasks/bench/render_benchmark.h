@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,10 @@ struct RenderBenchmarkReport {
   double clip_wall_s = 0;
   double clip_frames_per_s = 0;
 };
+
+// `ruda bench --render --json`'s objects (the sizes under "render")
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderSpeed, quality, width, height, frames, frames_per_s)
+void to_json(nlohmann::json& j, const RenderBenchmarkReport& r);
 
 // renders `frames` frames of a random controller's replay at each size and quality, then times
 // the clip; progress gets 0..1
