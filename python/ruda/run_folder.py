@@ -6,6 +6,8 @@ import os
 import numpy as np
 import pandas as pd
 
+from ._ruda import RUN_FILES as _FILES
+
 
 def _read_json(path):
     with open(path, encoding="utf-8") as f:
@@ -28,24 +30,25 @@ def load_run(path, unfinished=False):
     (unfinished=True reads what a run in progress has: config and progress).
     """
     path = os.fspath(path)
-    if not os.path.isfile(os.path.join(path, "config.json")):
-        raise FileNotFoundError(f"{path} is not a run folder (no config.json)")
-    summary_path = os.path.join(path, "summary.json")
-    archive_dir = os.path.join(path, "archive")
+    config_path = os.path.join(path, _FILES["config"])
+    if not os.path.isfile(config_path):
+        raise FileNotFoundError(f"{path} is not a run folder (no {_FILES['config']})")
+    summary_path = os.path.join(path, _FILES["summary"])
+    archive_dir = os.path.join(path, _FILES["archive"])
     index_path = os.path.join(archive_dir, "index.json")
     finished = os.path.isfile(summary_path)
     if not finished and not unfinished:
-        raise FileNotFoundError(f"{path} has not finished (no summary.json)")
+        raise FileNotFoundError(f"{path} has not finished (no {_FILES['summary']})")
     run = {
         "path": path,
-        "config": _read_json(os.path.join(path, "config.json")),
+        "config": _read_json(config_path),
         "summary": _read_json(summary_path) if finished else None,
         "progress": None,
         "archive": None,
         "archive_index": None,
         "archive_table": None,
     }
-    progress = os.path.join(path, "progress.csv")
+    progress = os.path.join(path, _FILES["progress"])
     if os.path.isfile(progress):
         run["progress"] = pd.read_csv(progress)
     if os.path.isfile(index_path):

@@ -12,6 +12,7 @@
 #include "tasks/analysis/statistics.h"
 #include "tasks/hexapod/hand_coded_grids.h"
 #include "tasks/hexapod/hexapod_qd_metrics.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda::analysis {
 namespace {
@@ -178,7 +179,8 @@ void append_qd_metrics_figure(const std::string& task, const std::vector<std::st
     curves.emplace_back(v, csv);
   }
   if (curves.empty()) {
-    md << "No QD-metric curves for " << task << ": its runs' progress.csv predate the columns.\n\n";
+    md << "No QD-metric curves for " << task << ": its runs' " << RunFolder::kProgress
+       << " predate the columns.\n\n";
     return;
   }
   const std::string offset = format_number(qd_score_offset(parse_task(task)), 4);

@@ -24,8 +24,8 @@ ExploreReport explore(const ExploreOptions& o) {
   o.render.validate();
   const bool sweep = is_sweep_folder(o.source);
   if (!sweep && !RunFolder(o.source).is_run()) {
-    throw std::runtime_error(o.source + " is neither a run folder (config.json) nor a sweep " +
-                             "folder (runs/)");
+    throw std::runtime_error(o.source + " is neither a run folder (" + RunFolder::kConfig +
+                             ") nor a sweep " + "folder (runs/)");
   }
   const std::string out =
       o.out.empty() ? (fs::path(o.source) / "explorer").lexically_normal().string() : o.out;

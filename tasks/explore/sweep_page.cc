@@ -128,7 +128,7 @@ std::string write_run_pages(const fs::path& sweep, const fs::path& out,
     const fs::path run = sweep / "runs" / runs[k];
     std::string page, why;
     if (!RunFolder(run).finished()) {
-      why = "unfinished (no summary.json)";
+      why = std::string("unfinished (no ") + RunFolder::kSummary + ")";
     } else if (!fs::exists(RunFolder(run).archive_index())) {
       why = "no archive";
     } else {
@@ -155,8 +155,8 @@ SweepPageReport write_sweep_page(const std::string& sweep_dir, const std::string
                                  const RunPageOptions& run_options) {
   const fs::path sweep(sweep_dir), out(out_dir), analysis = sweep / "analysis";
   if (!is_sweep_folder(sweep_dir)) {
-    throw std::runtime_error(sweep_dir + " is neither a run folder (config.json) nor a sweep " +
-                             "folder (runs/)");
+    throw std::runtime_error(sweep_dir + " is neither a run folder (" + RunFolder::kConfig +
+                             ") nor a sweep " + "folder (runs/)");
   }
   SweepPageReport report;
   std::error_code ec;

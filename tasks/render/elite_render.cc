@@ -225,7 +225,7 @@ std::vector<RenderItem> render_items_from_run(const std::string& dir,
                                               const EliteSelection& selection, std::uint64_t seed,
                                               RunConfig* run_config) {
   const RunFolder folder(dir);
-  if (!folder.is_run()) throw std::runtime_error(dir + " is not a run folder (no config.json)");
+  folder.require_run();
   RunConfig config;
   read_config_file(folder.config().string(), config);
   const TaskKind task = config.task_kind();

@@ -36,6 +36,16 @@ RunState RunFolder::state() const {
   return fs::exists(checkpoint(), ec) ? RunState::kUnfinished : RunState::kStarted;
 }
 
+void RunFolder::require_run() const {
+  if (!is_run())
+    throw std::runtime_error(dir_.string() + " is not a run folder (no " + kConfig + ")");
+}
+
+void RunFolder::require_finished() const {
+  if (!finished())
+    throw std::runtime_error(dir_.string() + " has not finished (no " + kSummary + ")");
+}
+
 bool RunFolder::is_run() const {
   std::error_code ec;
   return fs::exists(config(), ec);
@@ -74,7 +84,7 @@ bool RunFolder::read_resumed_config(RunConfig& config) const {
   if (!is_run()) {
     // only a temporary config.json: killed while starting, before anything worth keeping
     const bool killed_starting = fs::is_directory(dir_) && remove_atomic_temporaries(dir) > 0;
-    throw std::runtime_error(dir + " is not a run folder (no config.json" +
+    throw std::runtime_error(dir + " is not a run folder (no " + kConfig +
                              (killed_starting ? ": it was killed while starting; start it "
                                                 "again with --out " +
                                                     dir + ")"

@@ -48,6 +48,10 @@ class RunFolder {
   std::filesystem::path archive_index() const { return archive() / "index.json"; }
 
   RunState state() const;
+  // throw std::runtime_error "DIR is not a run folder (no config.json)", "DIR has not finished
+  // (no summary.json)" unless it is
+  void require_run() const;
+  void require_finished() const;
   bool is_run() const;    // config.json is there (any state but new and not a run)
   bool finished() const;  // summary.json is there
 

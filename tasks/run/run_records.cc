@@ -77,9 +77,9 @@ RunRecord read_run_record(const std::string& dir) {
   RunRecord r;
   r.dir = dir;
   const RunFolder folder(dir);
-  if (!folder.is_run()) throw std::runtime_error(dir + " is not a run folder (no config.json)");
+  folder.require_run();
   read_config_file(folder.config().string(), r.config);
-  if (!folder.finished()) throw std::runtime_error(dir + " has not finished (no summary.json)");
+  folder.require_finished();
   read_summary(folder.summary(), r);
   read_progress(folder.progress(), r);
   r.archive = read_archive_folder(dir);

@@ -11,6 +11,7 @@
 #include "engine/util/atomic_file.h"
 #include "engine/util/binary_io.h"
 #include "engine/util/text_quoting.h"
+#include "tasks/run/run_folder.h"
 
 namespace ruda {
 namespace {
@@ -175,10 +176,12 @@ std::string slurm_array_script(const SweepPlan& plan, const SlurmOptions& o,
 start_run() {
   local dir=$1 log=$2
   shift 2
-  if [ -e "$dir/summary.json" ]; then
+  if [ -e "$dir/)"
+    << RunFolder::kSummary << R"(" ]; then
     echo "$dir: finished already"
     exit 0
-  elif [ -e "$dir/checkpoint.bin" ]; then
+  elif [ -e "$dir/)"
+    << RunFolder::kCheckpoint << R"(" ]; then
     set -- "$1" run --resume "$dir" --threads "$threads"
   elif [ -e "$dir" ]; then
     rm -rf "$dir"
@@ -236,8 +239,8 @@ std::string slurm_analysis_script(const SweepPlan& plan, const SlurmOptions& o,
     for (const auto& d : plan.run_dirs) s << "\n  " << quoted(d);
     s << ")\n";
     s << "missing=0\n";
-    s << "for dir in \"${runs[@]}\"; do [ -e \"$dir/summary.json\" ] || missing=$((missing + "
-         "1)); done\n";
+    s << "for dir in \"${runs[@]}\"; do [ -e \"$dir/" << RunFolder::kSummary
+      << "\" ] || missing=$((missing + 1)); done\n";
     s << "if [ $missing -eq 0 ]; then\n  exec " << quoted(analysis.complete) << "\nfi\n";
     s << "echo \"$missing of ${#runs[@]} runs have not finished: the analysis only\"\n";
   }
