@@ -39,6 +39,7 @@ add_library(ruda_analysis STATIC
   analysis/gnuplot.cc
   analysis/reproduction.cc
   analysis/run_metrics.cc
+  analysis/scale_ladder.cc
   analysis/statistics.cc
   ${CMAKE_CURRENT_BINARY_DIR}/paper_claims.cc
 )

@@ -83,6 +83,7 @@ add_executable(tasks_tests
   tasks/analysis/analysis_test.cc
   tasks/analysis/claims_test.cc
   tasks/analysis/gnuplot_test.cc
+  tasks/analysis/scale_ladder_test.cc
   tasks/analysis/statistics_test.cc
   tasks/bench/qd_benchmark_test.cc
   tasks/compare/compare_report_test.cc
@@ -389,6 +390,14 @@ ruda_cli_test(cli.explore_unwritable_output 1 "ruda: error: cannot write to /dev
               ${RUDA_BIN} explore ${EXPLORE_SWEEP}/runs/forward-rmes-s1 --out /dev/null/explorer)
 set_tests_properties(cli.explore_unwritable_output PROPERTIES FIXTURES_REQUIRED explore_sweep)
 # a user's own folder is not written over without --force, and never through a link
+# ruda ladder: two grids at least, each a finished ruda reproduce folder; --out checked first
+ruda_cli_test(cli.ladder_needs_two_grids 2 "ruda: error: grids: At least 2 required"
+              ${RUDA_BIN} ladder ${CLI_FIXTURES}/not-empty)
+ruda_cli_test(cli.ladder_not_a_grid 1 "ruda: error: .*not-empty is not a grid of ruda reproduce .no runs/."
+              ${RUDA_BIN} ladder ${CLI_FIXTURES}/not-empty ${CLI_FIXTURES}
+              --out ${CMAKE_CURRENT_BINARY_DIR}/ladder-never)
+ruda_cli_test(cli.ladder_refuses_a_users_folder 1 "ruda: error: .*not-empty exists and is not empty: choose another --out, or give --force"
+              ${RUDA_BIN} ladder a b --out ${CLI_FIXTURES}/not-empty)
 ruda_cli_test(cli.explore_refuses_a_users_folder 1 "ruda: error: .*not-empty exists and is not empty: choose another --out, or give --force"
               ${RUDA_BIN} explore ${EXPLORE_SWEEP}/runs/forward-rmes-s1 --out ${CLI_FIXTURES}/not-empty)
 set_tests_properties(cli.explore_refuses_a_users_folder PROPERTIES FIXTURES_REQUIRED explore_sweep)

@@ -9,6 +9,7 @@ add_executable(ruda
   bench_costs.cc
   eval_command.cc
   explore_command.cc
+  ladder_command.cc
   render_command.cc
   reproduce_command.cc
   run_command.cc

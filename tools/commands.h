@@ -23,6 +23,7 @@ CommandAction add_analyze_command(CLI::App& app);
 CommandAction add_sweep_command(CLI::App& app);
 CommandAction add_reproduce_command(CLI::App& app);
 CommandAction add_explore_command(CLI::App& app);
+CommandAction add_ladder_command(CLI::App& app);
 
 }  // namespace ruda
 

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   add(ruda::add_sweep_command(app));
   add(ruda::add_reproduce_command(app));
   add(ruda::add_explore_command(app));
+  add(ruda::add_ladder_command(app));
 
   // every rank parses the same command line, so a mistake is reported before MPI starts
   try {

@@ -39,7 +39,10 @@ std::map<std::string, std::vector<std::string>> variants_by_task(const RunGroups
 }
 
 // throws when two of dirs name one folder (a run counted twice would weigh twice in every test)
-void refuse_repeated_folders(const std::vector<std::string>& dirs) {
+}  // namespace
+
+void refuse_repeated_folders(const std::vector<std::string>& dirs, const std::string& what,
+                             const std::string& each) {
   std::map<fs::path, std::string> seen;
   for (const auto& d : dirs) {
     std::error_code ec;
@@ -47,24 +50,22 @@ void refuse_repeated_folders(const std::vector<std::string>& dirs) {
     if (ec) key = fs::path(d).lexically_normal();
     const auto [at, fresh] = seen.emplace(key, d);
     if (!fresh) {
-      throw std::runtime_error("run folder " + d + " is given twice (also as " + at->second +
-                               "): each run once");
+      throw std::runtime_error(what + " " + d + " is given twice (also as " + at->second +
+                               "): each " + each + " once");
     }
   }
 }
 
-}  // namespace
-
 AnalysisSummary analyze_runs(const std::vector<std::string>& dirs, const std::string& out) {
   if (dirs.empty()) throw std::invalid_argument("no run folders to analyse");
-  refuse_repeated_folders(dirs);
+  refuse_repeated_folders(dirs, "run folder", "run");
   return analyze_records(read_run_records(dirs), out);
 }
 
 AnalysisSummary analyze_finished_runs(const std::vector<std::string>& dirs,
                                       const std::string& out) {
   if (dirs.empty()) throw std::invalid_argument("no run folders to analyse");
-  refuse_repeated_folders(dirs);
+  refuse_repeated_folders(dirs, "run folder", "run");
   std::vector<std::string> finished, missing;
   for (const auto& d : dirs) {
     const RunFolder run(d);

@@ -29,6 +29,11 @@ struct AnalysisSummary {
   std::vector<std::string> missing;  // "FOLDER (unfinished)" or "FOLDER (not started)"
 };
 
+// throws std::runtime_error when one folder of dirs is given twice, under any spelling ("WHAT
+// DIR is given twice (also as OTHER): each EACH once")
+void refuse_repeated_folders(const std::vector<std::string>& dirs, const std::string& what,
+                             const std::string& each);
+
 // reads every run folder, analyses and writes into out (created); throws std::runtime_error
 // naming a run folder that is not finished or malformed, and std::invalid_argument for no runs
 AnalysisSummary analyze_runs(const std::vector<std::string>& run_dirs, const std::string& out);
