@@ -12,11 +12,11 @@
 // training rows' error is below the one the training started from; the last weights are kept.
 // The lab checks after every batch; ruda after every epoch, the same when an epoch is one batch.
 //
-// EarlyStopping::kPatience is ruda's earlier rule (before 2026-12-17): mini-batches of
-// batch_size in a fresh random order every epoch, the split's validation share rounded, stop when
-// the validation MSE has not improved for `patience` epochs (or after max_epochs) and keep the
-// best weights; with batch_size 128, max_epochs 50 and reset_optimiser false it computes what
-// ruda computed then, bit for bit. Weights carry over between trainings in both.
+// EarlyStopping::kPatience, the common deep-learning rule: mini-batches of batch_size in a fresh
+// random order every epoch, the split's validation share rounded, stop when the validation MSE
+// has not improved for `patience` epochs (or after max_epochs) and keep the best weights; with
+// batch_size 128, max_epochs 50 and reset_optimiser false it is the training REPRODUCTION.md's
+// grid ran with (CHANGELOG.md, 2026-12-17). Weights carry over between trainings in both.
 //
 // Determinism: a mini-batch is cut into `lanes` fixed slices whose forward and backward passes
 // run in parallel, the convolutions' gradients summed over the slices in slice order (a batch of
@@ -52,7 +52,7 @@ namespace ruda {
 // when training stops (see above)
 enum class EarlyStopping {
   kRisingWindow,  // the lab's: the validation error's window has risen
-  kPatience,      // ruda's earlier rule: `patience` epochs without a better validation MSE
+  kPatience,      // `patience` epochs without a better validation MSE
 };
 
 struct AutoEncoderConfig {
