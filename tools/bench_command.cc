@@ -137,6 +137,11 @@ void add_cost_options(CLI::App* sub, BenchOptions& o) {
   sub->add_option("--archive-size", o.archive_size, "elites in the --qd benchmark's archive")
       ->check(CLI::Range(100, 100000))
       ->capture_default_str();
+  sub->add_option("--cores", o.cores,
+                  "worker cores the --qd benchmark projects a run and the paper's protocol onto")
+      ->check(CLI::Range(1, 1000000))
+      ->delimiter(',')
+      ->capture_default_str();
   sub->add_flag("--render", o.render,
                 "measure offscreen rendering at 640x480 and 1280x720, and a whole 3 s clip");
   sub->add_option("--frames", o.frames, "frames timed per size in the --render benchmark")

@@ -14,8 +14,6 @@
 namespace ruda {
 namespace {
 
-const std::vector<int> kScalingCores = {2, 32, 128, 512, 2048};
-
 void print_archive_costs(const char* label, const QdBenchmarkReport& r, const ArchiveCosts& c) {
   std::printf("%s archive:\n", label);
   std::printf("  refit the normalisation to %d elites         %8.4f s  (median of 5)\n",
@@ -38,7 +36,7 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
                                          [&](double f) { progress.update(100 * f); });
   if (o.json) {
     nlohmann::json j = r;
-    j["scaling"] = project_scaling(r, kScalingCores);
+    j["scaling"] = project_scaling(r, o.cores);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -58,7 +56,7 @@ int run_qd(const BenchOptions& o, const mjModel* m) {
   std::printf("projected on more worker cores (serial parts as measured here):\n");
   std::printf("  %6s  %10s  %8s  %14s  %s\n", "cores", "one run", "serial", "150 runs",
               "(runs at once x cores each)");
-  for (const ScalingRow& row : project_scaling(r, kScalingCores)) {
+  for (const ScalingRow& row : project_scaling(r, o.cores)) {
     // the protocol in days, or in hours when it takes less than two days
     const bool days = row.protocol_s >= 2 * 86400;
     std::printf("  %6d  %8.2f h  %6.1f %%  %10.1f %-4s  (%d x %d)\n", row.cores, row.run_s / 3600,

@@ -33,6 +33,7 @@ struct BenchOptions {
   int frames = 60;
   int clip_runs = 3;
   int archive_size = 5000;
+  std::vector<int> cores = {2, 16, 32, 128, 160, 512, 2048};  // --qd's projection
   int controllers = 200;
   std::vector<double> timesteps = {0.001, 0.002, 0.004, 0.005, 0.01};
   double reference = 0.0005;
