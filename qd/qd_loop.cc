@@ -179,7 +179,7 @@ IterationStats QdLoop::step() {
   // variation and evaluation
   std::vector<Individual> fresh = evaluate(offspring(), stats);
   // RUDA: this iteration's offspring, to measure how the buffer update moves the metric's scale
-  const bool solver_due = solver_ && iteration_ > 0 && iteration_ % task_period_ == 0;
+  const bool solver_due = solver_ && task_solver_due(iteration_, task_period_);
   const std::vector<Individual> probe = solver_due ? fresh : std::vector<Individual>{};
 
   // a learned source learns from the initial population before it can describe anything
@@ -246,6 +246,16 @@ IterationStats QdLoop::step() {
   stats.seconds = since(t0);
   ++iteration_;
   return stats;
+}
+
+ScheduleCounts schedule_counts(const LoopConfig& config, int task_period, int iterations) {
+  ScheduleCounts n;
+  for (int it = 0; it < iterations; ++it) {
+    n.encoder_updates += encoder_update_due(it, config.encoder_first_gap);
+    n.solver_calls += task_solver_due(it, task_period);
+    n.refills += refill_due(it, config.size_control);
+  }
+  return n;
 }
 
 }  // namespace ruda

@@ -64,6 +64,18 @@ struct IterationStats {
   double evals_per_s = 0;
 };
 
+// the task solver's schedule (RUDA, R-MeS): every `period` iterations from iteration `period` on
+inline bool task_solver_due(int iteration, int period) {
+  return iteration > 0 && iteration % period == 0;
+}
+
+// how often each periodic mechanism runs in a run of `iterations` iterations: encoder updates
+// (a learned source), task-solver calls (with relevance, every task_period) and refills
+struct ScheduleCounts {
+  int encoder_updates = 0, solver_calls = 0, refills = 0;
+};
+ScheduleCounts schedule_counts(const LoopConfig& config, int task_period, int iterations);
+
 class QdLoop {
  public:
   // scorer, source and metric must outlive the loop

@@ -21,6 +21,11 @@ namespace fs = std::filesystem;
 constexpr double kPaperIterations = 15000, kPaperBatch = 128, kPaperInitialBatches = 2;
 constexpr double kPaperRuns = 3 * 5 * 10;  // tasks x variants x replications
 
+// how often a run's periodic mechanisms ran: its schedule over its iterations
+ScheduleCounts schedule_of(const RunRecord& r) {
+  return schedule_counts(r.config.variant_config().loop, r.config.task_period, r.config.iterations);
+}
+
 std::string p_text(double p) { return std::isfinite(p) ? format_number(p, 3) : "-"; }
 
 // "a, b, c" of the distinct values of field over the runs
@@ -48,6 +53,9 @@ void write_scale(std::ostream& md, const std::vector<RunRecord>& runs,
     hi = std::max(hi, n);
   }
   const auto& c = runs.front().config;
+  const RunConfig paper_config;  // the paper's protocol: ruda's defaults
+  const ScheduleCounts paper = schedule_counts(paper_config.variant_config().loop,
+                                               paper_config.task_period, paper_config.iterations);
   md << "## Scale\n\n"
      << "| | these runs | the paper |\n|---|---|---|\n"
      << "| engine | " << distinct(runs, [](const RunRecord& r) { return r.config.engine; })
@@ -72,6 +80,17 @@ void write_scale(std::ostream& md, const std::vector<RunRecord>& runs,
      << "| alpha | "
      << distinct(runs, [](const RunRecord& r) { return format_number(r.config.alpha, 4); })
      << " | 5e-06 |\n"
+     << "| encoder updates a run (RUDA, AURORA) | "
+     << distinct(runs,
+                 [](const RunRecord& r) { return std::to_string(schedule_of(r).encoder_updates); })
+     << " | " << paper.encoder_updates << " |\n"
+     << "| task-solver calls a run (RUDA, R-MeS) | "
+     << distinct(runs,
+                 [](const RunRecord& r) { return std::to_string(schedule_of(r).solver_calls); })
+     << " | " << paper.solver_calls << " |\n"
+     << "| container refills a run | "
+     << distinct(runs, [](const RunRecord& r) { return std::to_string(schedule_of(r).refills); })
+     << " | " << paper.refills << " |\n"
      << "| evaluations per run (median) | " << format_number(median(evaluations), 6)
      << " | 1920256 |\n"
      << "| runs | " << runs.size() << " | 150 |\n\n";

@@ -200,3 +200,24 @@ TEST(QdLoopTest, AGenomeSizeMustBeGiven) {
 
 }  // namespace
 }  // namespace ruda
+
+namespace ruda {
+namespace {
+
+TEST(ScheduleCountsTest, ThePapersScheduleAndAReducedOne) {
+  // 15 000 iterations: encoder updates at 0, 10, 30, ..., 14 850 (55); the task solver at 10,
+  // 20, ..., 14 990; a refill ending every 10th iteration
+  const ScheduleCounts paper = schedule_counts(LoopConfig{}, 10, 15000);
+  EXPECT_EQ(paper.encoder_updates, 55);
+  EXPECT_EQ(paper.solver_calls, 1499);
+  EXPECT_EQ(paper.refills, 1500);
+  const ScheduleCounts small = schedule_counts(LoopConfig{}, 10, 1280);
+  EXPECT_EQ(small.encoder_updates, 16);  // ..., 1050, 1200
+  EXPECT_EQ(small.solver_calls, 127);
+  EXPECT_EQ(small.refills, 128);
+  EXPECT_TRUE(task_solver_due(10, 10));
+  EXPECT_FALSE(task_solver_due(0, 10));
+}
+
+}  // namespace
+}  // namespace ruda
