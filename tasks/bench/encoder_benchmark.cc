@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "qd/nn/conv_autoencoder.h"
+#include "qd/variants.h"
 
 namespace ruda {
 
 EncoderBenchmarkReport run_encoder_benchmark(int rows, int epochs, int batch, int threads,
                                              std::uint64_t seed) {
-  AutoEncoderConfig config;
+  AutoEncoderConfig config = VariantConfig{}.encoder;  // a RUDA run's network and Adam
   config.batch_size = batch;
   config.max_epochs = epochs;
   config.stopping = EarlyStopping::kPatience;
