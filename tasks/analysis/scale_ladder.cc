@@ -48,6 +48,27 @@ std::string text_at(const json& o, const char* key, const std::string& where) {
   return o[key].get<std::string>();
 }
 
+// a name the ladder writes into file names, CSV cells and tables: letters, digits, '_', '.', '-'
+std::string name_at(const json& o, const char* key, const std::string& where) {
+  const std::string s = text_at(o, key, where);
+  const bool plain = !s.empty() && s != "." && s != ".." &&
+                     s.find_first_not_of(
+                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                         "0123456789_.-") == std::string::npos;
+  if (!plain) {
+    throw std::runtime_error(where + ": '" + key +
+                             "' must be a plain name (letters, digits, '_', '.', '-')");
+  }
+  return s;
+}
+
+std::string status_at(const json& o, const std::string& where) {
+  const std::string s = text_at(o, "status", where);
+  for (const char* known : {"holds", "contradicted", "not significant", "not tested"})
+    if (s == known) return s;
+  throw std::runtime_error(where + ": unknown status '" + s + "'");
+}
+
 // the grid's finished runs: their iterations, seeds and median evaluations
 LadderRung read_rung(const fs::path& grid) {
   LadderRung rung;
@@ -80,7 +101,7 @@ LadderRung read_rung(const fs::path& grid) {
 // the points of one claim on one grid, from its claims.json entry
 void read_claim_points(const json& claim, const std::string& where, std::size_t rung,
                        std::vector<LadderPoint>& out) {
-  const std::string id = text_at(claim, "id", where), status = text_at(claim, "status", where);
+  const std::string id = name_at(claim, "id", where), status = status_at(claim, where);
   if (!claim.contains("pairs") || !claim["pairs"].is_array())
     throw std::runtime_error(where + ": claim " + id + " has no 'pairs' list");
   for (const json& pair : claim["pairs"]) {
@@ -89,10 +110,10 @@ void read_claim_points(const json& claim, const std::string& where, std::size_t 
     p.claim = id;
     p.status = status;
     p.rung = rung;
-    p.task = text_at(pair, "task", at);
-    p.metric = text_at(pair, "metric", at);
-    p.greater = text_at(pair, "greater", at);
-    p.lesser = text_at(pair, "lesser", at);
+    p.task = name_at(pair, "task", at);
+    p.metric = name_at(pair, "metric", at);
+    p.greater = name_at(pair, "greater", at);
+    p.lesser = name_at(pair, "lesser", at);
     const double ng = number_at(pair, "n_greater", at), nl = number_at(pair, "n_lesser", at);
     if (!(ng >= 1 && nl >= 1)) throw std::runtime_error(at + ": a pair with an empty group");
     p.n_greater = static_cast<std::size_t>(ng);
@@ -238,15 +259,19 @@ ScaleLadder read_scale_ladder(const std::vector<std::string>& grids,
     const std::string where = file.string();
     const json list = read_json_file(file, "claims file");
     if (!list.is_array()) throw std::runtime_error(where + ": expected a list of claims");
-    if (l.claims.empty()) {
-      for (const json& c : list) l.claims.push_back(text_at(c, "id", where));
+    std::vector<std::string> ids;  // every claim's, checked: they name files
+    for (const json& c : list) {
+      ids.push_back(name_at(c, "id", where));
+      if (std::count(ids.begin(), ids.end(), ids.back()) > 1)
+        throw std::runtime_error(where + ": claim " + ids.back() + " is listed twice");
     }
+    if (l.claims.empty()) l.claims = ids;
     for (const auto& id : l.claims) {
       auto c = std::find_if(list.begin(), list.end(), [&](const json& c) {
         return c.is_object() && c.contains("id") && c["id"] == id;
       });
       if (c == list.end()) throw std::runtime_error(where + " has no claim " + id);
-      l.statuses[id].push_back(text_at(*c, "status", where));
+      l.statuses[id].push_back(status_at(*c, where));
       read_claim_points(*c, where, r, l.points);
     }
   }

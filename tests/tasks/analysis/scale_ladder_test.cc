@@ -121,6 +121,12 @@ TEST(ScaleLadderTest, WhatIsNotAFinishedGridIsRefusedByName) {
               read_scale_ladder({a.string(), b.string()}, {});
             }),
             (b / "claims.json").string() + ": claim C1: 'task' must be a string");
+  write(b / "claims.json", "[{\"id\": \"../../x\", \"status\": \"holds\", \"pairs\": []}]");
+  EXPECT_EQ(error_message([&] {
+              read_scale_ladder({b.string(), a.string()}, {});
+            }),
+            (b / "claims.json").string() +
+                ": 'id' must be a plain name (letters, digits, '_', '.', '-')");
   write(b / "claims.json", "[{");
   EXPECT_NE(error_message([&] {
               read_scale_ladder({a.string(), b.string()}, {});
