@@ -34,4 +34,12 @@ nlohmann::json parse_json_unique_keys(const std::string& text) {
   return j;
 }
 
+nlohmann::json parse_json_unique_keys(const std::string& text, const std::string& source) {
+  try {
+    return parse_json_unique_keys(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+}
+
 }  // namespace ruda

@@ -11,5 +11,7 @@ namespace ruda {
 // silently: a config with batch_size 8 and then 1000000 would run the larger). throws
 // std::invalid_argument, "malformed JSON (...)" or "key 'K' appears twice in one object"
 nlohmann::json parse_json_unique_keys(const std::string& text);
+// the same, each error prefixed with `source` (the file it came from): "SOURCE: malformed JSON ..."
+nlohmann::json parse_json_unique_keys(const std::string& text, const std::string& source);
 
 }  // namespace ruda

@@ -128,12 +128,7 @@ const char* claim_status_name(ClaimStatus s) {
 }
 
 std::vector<Claim> parse_claims(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = parse_json_unique_keys(text);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
-  }
+  const json j = parse_json_unique_keys(text, source);
   if (!j.is_object() || !j.contains("claims") || !j["claims"].is_array()) {
     throw std::invalid_argument(source + ": expected an object with a 'claims' list");
   }

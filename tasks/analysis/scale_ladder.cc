@@ -25,13 +25,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json read_json_file(const fs::path& path, const char* what) {
-  const std::string name = path.string();
-  const std::string text = read_file(name, what, kMaxTextFileBytes);
-  try {
-    return parse_json_unique_keys(text);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(name + ": " + e.what());
-  }
+  return parse_json_unique_keys(read_file(path.string(), what, kMaxTextFileBytes), path.string());
 }
 
 // a field of a claims.json pair: a number (null, as claims.json writes a missing median, is NaN)
@@ -83,11 +77,12 @@ LadderRung read_rung(const fs::path& grid) {
     const RunFolder run(entry.path());
     run.require_run();
     run.require_finished();
-    const json config = read_json_file(run.config(), "config file");
+    RunConfig config;
+    read_config_file(run.config().string(), config);
     const json summary = read_json_file(run.summary(), "summary file");
     const std::string where = run.summary().string();
     iterations.insert(static_cast<int>(number_at(summary, "iterations", where)));
-    seeds.insert(static_cast<int>(number_at(config, "seed", run.config().string())));
+    seeds.insert(static_cast<int>(config.seed));
     evaluations.push_back(number_at(summary, "evaluations", where));
   }
   if (evaluations.empty()) throw std::runtime_error(rung.folder + " holds no runs");

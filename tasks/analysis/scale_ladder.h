@@ -41,8 +41,9 @@ struct ScaleLadder {
 };
 
 // reads each grid's claims.json and its runs' summary.json and config.json, keeping `claims`
-// (every claim of the first grid when empty); throws std::runtime_error naming the file or the
-// claim for a grid that is missing, malformed, has not finished, or lacks a claim
+// (every claim of the first grid when empty); throws (std::runtime_error, std::invalid_argument)
+// naming the file or the claim for a grid that is missing, malformed, has not finished, or
+// lacks a claim
 ScaleLadder read_scale_ladder(const std::vector<std::string>& grids,
                               const std::vector<std::string>& claims);
 

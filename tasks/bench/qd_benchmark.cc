@@ -149,7 +149,9 @@ void time_archives(VariantParts& ruda, const std::vector<Individual>& individual
 // projection of a RUDA run: per iteration, simulation + insertion + a refill every 10, with
 // relevance; the encoder's updates at 0, 10, 30, ...
 void project_run(QdBenchmarkReport& rep) {
-  rep.encoder_updates = schedule_counts(LoopConfig{}, 10, rep.iterations).encoder_updates;
+  const VariantConfig ruda;
+  rep.encoder_updates =
+      schedule_counts(ruda.loop, ruda.task_period, rep.iterations).encoder_updates;
   rep.simulation_s = rep.iterations * rep.offspring / rep.evals_per_s;
   rep.archive_s = rep.iterations * (rep.relevance.insert_batch_s + rep.relevance.refill_s / 10);
   rep.encoder_s = rep.encoder_updates * rep.update_training_s;

@@ -253,21 +253,8 @@ void read_config_file(const std::string& path, RunConfig& config) {
   parse_config_text(read_file(path, "config file", kMaxTextFileBytes), path, config);
 }
 
-namespace {
-
-// a config's JSON, its errors naming source
-json parse_config_json(const std::string& text, const std::string& source) {
-  try {
-    return parse_json_unique_keys(text);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
-  }
-}
-
-}  // namespace
-
 int config_file_robot_revision(const std::string& path) {
-  const json j = parse_config_json(read_file(path, "config file", kMaxTextFileBytes), path);
+  const json j = parse_json_unique_keys(read_file(path, "config file", kMaxTextFileBytes), path);
   if (!j.is_object() || !j.contains("robot_revision")) return 1;
   if (!j["robot_revision"].is_number_integer()) {
     throw std::invalid_argument(path + ": robot_revision must be an integer");
@@ -276,7 +263,7 @@ int config_file_robot_revision(const std::string& path) {
 }
 
 void parse_config_text(const std::string& text, const std::string& source, RunConfig& config) {
-  config.apply_json(parse_config_json(text, source), source);
+  config.apply_json(parse_json_unique_keys(text, source), source);
 }
 
 }  // namespace ruda
