@@ -17,25 +17,26 @@ rm -rf "$findings"
 mkdir -p "$findings"
 
 fuzz_one() {
-  local t=$1 work
+  local t=$1 work scratch
   work=$(mktemp -d)
+  scratch=$(mktemp -d)  # the targets' own files (TMPDIR), removed with the scratch corpus
   mkdir -p "$findings/$t"
   # new inputs go to a scratch corpus; the tracked one is only read
-  if "$build/tests/fuzz_$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" \
+  if TMPDIR="$scratch" "$build/tests/fuzz_$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" \
       -timeout=10 -malloc_limit_mb=1024 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$findings/$t/" > "$findings/$t.log" 2>&1; then
     local runs
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$findings/$t.log" | grep -o '[0-9]*$')
     echo "fuzz $t: ${runs:-?} inputs in $seconds s, no findings"
     if [ "$keep" = "--keep" ]; then
-      "$build/tests/fuzz_$t" -merge=1 "tests/fuzz/corpus/$t" "$work" > /dev/null 2>&1
+      TMPDIR="$scratch" "$build/tests/fuzz_$t" -merge=1 "tests/fuzz/corpus/$t" "$work" > /dev/null 2>&1
     fi
-    rm -rf "$work"
+    rm -rf "$work" "$scratch"
     return 0
   fi
   echo "fuzz $t: FINDING (log: $findings/$t.log, reproducer in $findings/$t/)"
   tail -n 30 "$findings/$t.log"
-  rm -rf "$work"
+  rm -rf "$work" "$scratch"
   return 1
 }
 

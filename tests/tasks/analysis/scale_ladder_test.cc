@@ -95,6 +95,7 @@ TEST(ScaleLadderTest, TheEffectAgainstScaleClaimByClaim) {
   const ScaleLadder all = read_scale_ladder({small.string(), big.string()}, {});
   EXPECT_EQ(all.claims, (std::vector<std::string>{"C1", "C3"}));
   EXPECT_EQ(all.statuses.at("C3"), (std::vector<std::string>{"not tested", "not tested"}));
+  fs::remove_all(root);
 }
 
 TEST(ScaleLadderTest, WhatIsNotAFinishedGridIsRefusedByName) {
@@ -138,6 +139,7 @@ TEST(ScaleLadderTest, WhatIsNotAFinishedGridIsRefusedByName) {
               read_scale_ladder({a.string(), b.string()}, {});
             }),
             (b / "runs" / "forward-ruda-s2").string() + " has not finished (no summary.json)");
+  fs::remove_all(root);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ TEST(RunFolderTest, StatesFollowTheFilesARunWrites) {
   EXPECT_TRUE(run.finished());
   EXPECT_STREQ(run_state_name(RunState::kUnfinished), "unfinished");
   EXPECT_EQ(run.archive_index(), root / "run" / "archive" / "index.json");
+  fs::remove_all(root);
 }
 
 TEST(RunFolderTest, ANewRunTakesOnlyAnAbsentOrEmptyFolder) {
@@ -53,6 +54,7 @@ TEST(RunFolderTest, ANewRunTakesOnlyAnAbsentOrEmptyFolder) {
   touch(root / "file");
   EXPECT_EQ(error_message([&] { RunFolder(root / "file").prepare_new(); }),
             (root / "file").string() + " exists and is not a folder");
+  fs::remove_all(root);
 }
 
 TEST(RunFolderTest, AResumeReadsTheConfigAndClearsTemporaries) {
@@ -75,6 +77,7 @@ TEST(RunFolderTest, AResumeReadsTheConfigAndClearsTemporaries) {
   EXPECT_FALSE(fs::exists(run.archive() / "genomes.npy.tmp-zzz999"));
   run.write(RunFolder::kSummary, "{}");
   EXPECT_FALSE(run.read_resumed_config(config));  // finished: nothing to do
+  fs::remove_all(root);
 }
 
 }  // namespace
