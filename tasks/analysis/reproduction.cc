@@ -100,14 +100,21 @@ void write_scale(std::ostream& md, const std::vector<RunRecord>& runs,
   const double per_run_s =
       (kPaperInitialBatches * kPaperBatch + kPaperIterations * kPaperBatch) / rate;
   const double protocol_s = per_run_s * kPaperRuns / std::max(1, context.parallel_runs);
-  md << "Projected time of the paper's scale on this machine, at these runs' median rate of "
-     << format_number(rate, 4) << " evaluations/s per run (" << context.parallel_runs
-     << " run(s) at a time on " << std::thread::hardware_concurrency()
-     << " cores): one paper-length run **" << format_number(per_run_s / 3600, 3)
-     << " h**, the whole protocol (150 runs) **" << format_number(protocol_s / 86400, 3)
-     << " days**. A lower bound: the auto-encoder's training and the archive grow with the "
-        "archive (5000 elites, not "
-     << c.resolved_target() << ").\n\n";
+  md << "At these runs' median rate of " << format_number(rate, 4) << " evaluations/s per run ("
+     << context.parallel_runs << " run(s) at a time on " << std::thread::hardware_concurrency()
+     << " cores), the paper's evaluations would take **" << format_number(per_run_s / 3600, 3)
+     << " h** a run and its 150 runs **" << format_number(protocol_s / 86400, 3)
+     << " days**. That is this grid's mix of work, not the paper's (a run here: "
+     << distinct(runs,
+                 [](const RunRecord& r) { return std::to_string(schedule_of(r).encoder_updates); })
+     << " encoder updates on archives of "
+     << distinct(runs,
+                 [](const RunRecord& r) { return std::to_string(r.config.resolved_target()); })
+     << " elites, " << c.batch_size
+     << " offspring an iteration; the paper's: " << paper.encoder_updates
+     << " updates on 5000, 128): `ruda bench --qd` projects the paper's "
+        "run from each part's cost measured at its archive size and batch (docs/performance.md, "
+        "\"Scaling\").\n\n";
 }
 
 void write_claims_table(std::ostream& md, const std::vector<ClaimResult>& results) {

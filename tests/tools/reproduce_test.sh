@@ -20,7 +20,7 @@ for f in claims.json reproduction.md analysis/report.md analysis/final.csv; do
   [ -s "$out/$f" ] || { echo "missing $out/$f"; exit 1; }
 done
 grep -q "^| C1 | " "$out/reproduction.md" || { echo "reproduction.md has no C1 row"; exit 1; }
-grep -q "Projected time of the paper's scale" "$out/reproduction.md" ||
+grep -q "the paper.s evaluations would take" "$out/reproduction.md" ||
   { echo "reproduction.md does not project the paper's scale"; exit 1; }
 grep -q "ruda reproduce --tasks forward,halfroll" "$out/reproduction.md" ||
   { echo "reproduction.md does not say how to repeat it"; exit 1; }
