@@ -16,6 +16,7 @@
 #include "engine/util/quantiles.h"
 #include "tasks/analysis/analysis.h"
 #include "tasks/analysis/gnuplot.h"
+#include "tasks/analysis/statistics.h"
 #include "tasks/run/run_folder.h"
 
 namespace ruda {
@@ -99,12 +100,20 @@ void read_claim_points(const json& claim, const std::string& where, std::size_t 
   const std::string id = name_at(claim, "id", where), status = status_at(claim, where);
   if (!claim.contains("pairs") || !claim["pairs"].is_array())
     throw std::runtime_error(where + ": claim " + id + " has no 'pairs' list");
+  const std::string at = where + ": claim " + id;
+  const double threshold = number_at(claim, "threshold", at);
+  const double seeds = number_at(claim, "seeds_needed", at);
+  if (!(threshold > 0 && threshold < 1))
+    throw std::runtime_error(at + ": 'threshold' must be in (0, 1)");
+  if (!(seeds >= 0 && seeds <= 1e6)) throw std::runtime_error(at + ": 'seeds_needed' out of range");
   for (const json& pair : claim["pairs"]) {
-    const std::string at = where + ": claim " + id;
     LadderPoint p;
     p.claim = id;
     p.status = status;
     p.rung = rung;
+    p.threshold = threshold;
+    p.claim_pairs = claim["pairs"].size();
+    p.seeds_needed = static_cast<int>(seeds);
     p.task = name_at(pair, "task", at);
     p.metric = name_at(pair, "metric", at);
     p.greater = name_at(pair, "greater", at);
@@ -116,6 +125,8 @@ void read_claim_points(const json& claim, const std::string& where, std::size_t 
     p.median_greater = number_at(pair, "median_greater", at);
     p.median_lesser = number_at(pair, "median_lesser", at);
     p.effect = number_at(pair, "u", at) / (ng * nl);
+    if (!(p.effect >= 0 && p.effect <= 1))
+      throw std::runtime_error(at + ": 'u' must lie in [0, n_greater n_lesser]");
     p.p = number_at(pair, "p", at);
     p.p_adjusted = number_at(pair, "p_adjusted", at);
     out.push_back(p);
@@ -153,7 +164,7 @@ std::vector<std::vector<const LadderPoint*>> pairs_of(const ScaleLadder& l, cons
 std::string ladder_csv(const ScaleLadder& l) {
   std::string csv =
       "claim,status,task,metric,greater,lesser,iterations,evaluations,n_greater,n_lesser,"
-      "median_greater,median_lesser,effect_a,p,p_adjusted\n";
+      "median_greater,median_lesser,effect_a,p,p_adjusted,seeds_for_power\n";
   for (const auto& p : l.points) {
     const LadderRung& r = l.rungs[p.rung];
     csv += p.claim + "," + p.status + "," + p.task + "," + p.metric + "," + p.greater + "," +
@@ -161,7 +172,7 @@ std::string ladder_csv(const ScaleLadder& l) {
            std::to_string(p.n_greater) + "," + std::to_string(p.n_lesser) + "," +
            format_number(p.median_greater, 10) + "," + format_number(p.median_lesser, 10) + "," +
            format_number(p.effect, 10) + "," + format_number(p.p, 10) + "," +
-           format_number(p.p_adjusted, 10) + "\n";
+           format_number(p.p_adjusted, 10) + "," + std::to_string(p.seeds_for_power()) + "\n";
   }
   return csv;
 }
@@ -179,8 +190,8 @@ std::string trend(const std::vector<const LadderPoint*>& pts) {
 void write_claim_table(const ScaleLadder& l, const std::string& claim, std::ostream& md) {
   md << "## " << claim << "\n\n| pair |";
   for (const auto& r : l.rungs) md << " " << format_number(r.evaluations, 6) << " evals |";
-  md << " trend |\n|---|";
-  for (std::size_t i = 0; i <= l.rungs.size(); ++i) md << "---|";
+  md << " trend | seeds for 80 % power |\n|---|";
+  for (std::size_t i = 0; i <= l.rungs.size() + 1; ++i) md << "---|";
   md << "\n";
   for (const auto& pts : pairs_of(l, claim)) {
     md << "| " << pair_name(*pts.front()) << " |";
@@ -195,11 +206,12 @@ void write_claim_table(const ScaleLadder& l, const std::string& claim, std::ostr
         md << " - |";
       }
     }
-    md << " " << trend(pts) << " |\n";
+    const int seeds = pts.back()->seeds_for_power();
+    md << " " << trend(pts) << " | " << (seeds > 0 ? std::to_string(seeds) : "-") << " |\n";
   }
   md << "| claim's status |";
   for (const auto& s : l.statuses.at(claim)) md << " " << s << " |";
-  md << " |\n\n![" << claim << "](ladder-" << claim << ".png)\n\n";
+  md << " | |\n\n![" << claim << "](ladder-" << claim << ".png)\n\n";
 }
 
 // the claim's figure: A against evaluations a run (log scale), a line per pair
@@ -239,6 +251,11 @@ void append_claim_figure(const ScaleLadder& l, const std::string& claim, const f
 }
 
 }  // namespace
+
+int LadderPoint::seeds_for_power() const {
+  const int n = rank_sum_seeds_for_power(effect, threshold / static_cast<double>(claim_pairs), 0.8);
+  return n > 0 ? std::max(n, seeds_needed) : 0;
+}
 
 ScaleLadder read_scale_ladder(const std::vector<std::string>& grids,
                               const std::vector<std::string>& claims) {
@@ -295,7 +312,12 @@ std::vector<std::string> write_scale_ladder(const ScaleLadder& l, const std::str
        << r.runs << " | " << format_number(r.evaluations, 6) << " |\n";
   }
   md << "\nTrend: how A moves from the smallest grid to the largest (rising: toward the claimed "
-        "direction; flat: within 0.05), and on which side of 0.5 it ends.\n\n";
+        "direction; flat: within 0.05), and on which side of 0.5 it ends. Seeds for 80 % power: "
+        "how many runs a variant would make the pair significant at the claim's threshold over "
+        "its pairs (Bonferroni, Holm's strictest step) four times in five, were the effect the "
+        "largest grid's A (Noether's approximation, which asks too many when A is near 1; never "
+        "fewer than the claim's seeds needed; - when A is not above 0.5). A from 5 runs a side "
+        "is itself uncertain: read it as an order of magnitude.\n\n";
   std::string script =
       "set terminal pngcairo size 1000,600 font ',10' noenhanced\nset datafile separator ','\n"
       "set logscale x\nset xlabel 'evaluations a run (log scale)'\nset ylabel 'effect A'\n"

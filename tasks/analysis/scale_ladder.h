@@ -3,8 +3,9 @@
 // side. Per pair of a claim (task, metric, the variant the paper says is greater, the lesser) and
 // grid: the groups' medians, the effect's size as Vargha and Delaney's A (U / (n n'): the chance
 // that a run of the greater variant beats one of the lesser, 0.5 for no effect, above it the
-// claimed way), the pair's p and Holm p, the claim's status. So a reader can tell whether a
-// "not significant" at small scale is heading toward the paper's result or away from it.
+// claimed way), the pair's p and Holm p, the claim's status, and the seeds a variant that would
+// decide the pair at the largest grid's effect. So a reader can tell whether a "not
+// significant" at small scale is heading toward the paper's result or away from it.
 #pragma once
 
 #include <map>
@@ -31,6 +32,14 @@ struct LadderPoint {
   double median_greater = 0, median_lesser = 0;
   double effect = 0.5;  // A = U / (n_greater n_lesser)
   double p = 1, p_adjusted = 1;
+  // the claim's: its threshold, pairs on this grid and the seeds with which it can hold at all
+  double threshold = 0.05;
+  std::size_t claim_pairs = 1;
+  int seeds_needed = 0;
+  // seeds a variant for 80 % power at this A and the claim's threshold over its pairs
+  // (Bonferroni, Holm's strictest step; rank_sum_seeds_for_power), at least seeds_needed;
+  // 0 when A <= 0.5
+  int seeds_for_power() const;
 };
 
 struct ScaleLadder {

@@ -117,4 +117,25 @@ std::array<double, 2> interquartile_range(std::vector<double> v) {
   return {quantile_of_sorted(v, 0.25), quantile_of_sorted(v, 0.75)};
 }
 
+double normal_quantile(double p) {
+  if (!(p > 0 && p < 1)) throw std::invalid_argument("a normal quantile needs p in (0, 1)");
+  // bisection on Phi(x) = erfc(-x / sqrt 2) / 2: Phi is monotone, and 200 halvings of
+  // [-40, 40] reach the doubles' resolution
+  double lo = -40, hi = 40;
+  for (int i = 0; i < 200 && hi - lo > 0; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+int rank_sum_seeds_for_power(double effect, double alpha, double power) {
+  if (!(alpha > 0 && alpha < 1) || !(power > 0 && power < 1) || !(effect >= 0 && effect <= 1))
+    throw std::invalid_argument("seeds for power need alpha and power in (0, 1), A in [0, 1]");
+  if (effect <= 0.5) return 0;
+  const double z = normal_quantile(1 - alpha / 2) + normal_quantile(power);
+  return static_cast<int>(std::ceil(z * z / (6 * (effect - 0.5) * (effect - 0.5)) - 1e-9));
+}
+
 }  // namespace ruda

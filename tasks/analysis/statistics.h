@@ -1,5 +1,5 @@
 // Small nonparametric statistics over samples of doubles: rank-sum test, Holm correction,
-// median and quartiles.
+// median and quartiles, and the rank-sum test's sample size for a given power.
 #pragma once
 
 #include <array>
@@ -35,5 +35,17 @@ std::vector<double> holm_bonferroni(const std::vector<double>& p);
 // the 25th and 75th percentiles of v (engine/util/quantiles.h, which also gives the median);
 // NaN when v is empty or holds NaN
 std::array<double, 2> interquartile_range(std::vector<double> v);
+
+// the standard normal distribution's quantile: x with Phi(x) = p; throws std::invalid_argument
+// for p outside (0, 1)
+double normal_quantile(double p);
+
+// seeds a variant (equal groups) with which a two-sided rank-sum test at level alpha detects
+// an effect A = P(a run of the greater variant beats one of the lesser) with the given power:
+// Noether's (1987) approximation n = (z_{1-alpha/2} + z_power)^2 / (6 (A - 1/2)^2), rounded
+// up. An approximation from the normal law of U: it asks too many seeds when A is near 1,
+// where the exact test is stronger. 0 when A <= 1/2 (no effect the claimed way); throws
+// std::invalid_argument for alpha or power outside (0, 1) or A outside [0, 1]
+int rank_sum_seeds_for_power(double effect, double alpha, double power);
 
 }  // namespace ruda

@@ -50,7 +50,8 @@ fs::path grid(const fs::path& root, const std::string& name, int iterations, dou
 }
 
 json claim(const std::string& id, const std::string& status, const json& pairs) {
-  return {{"id", id}, {"status", status}, {"pairs", pairs}};
+  return {
+      {"id", id}, {"status", status}, {"threshold", 0.05}, {"seeds_needed", 5}, {"pairs", pairs}};
 }
 
 TEST(ScaleLadderTest, TheEffectAgainstScaleClaimByClaim) {
@@ -83,13 +84,17 @@ TEST(ScaleLadderTest, TheEffectAgainstScaleClaimByClaim) {
   EXPECT_TRUE(fs::file_size(out / "ladder-C1.png") > 0);
   const std::string md = read_all(out / "ladder.md");
   EXPECT_NE(md.find("| forward task_score: ruda > mes | 0.5 vs 0.45, A 0.6, p 0.4 (Holm 0.8) | "
-                    "1.2 vs 0.4, A 0.92, p 0.01 (Holm 0.02) | rising, as claimed |"),
+                    "1.2 vs 0.4, A 0.92, p 0.01 (Holm 0.02) | rising, as claimed | 8 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| claim's status | not significant | holds | |"), std::string::npos);
+  // 80 % power at A 0.92, alpha 0.05 over 1 pair: (1.96 + 0.84)^2 / (6 * 0.42^2) = 7.4
+  EXPECT_EQ(l.points[1].seeds_for_power(), 8);
+  EXPECT_EQ(l.points[0].seeds_for_power(), 131);  // A 0.6: 7.85 / 0.06
+  EXPECT_NE(md.find("| claim's status | not significant | holds | | |"), std::string::npos);
   const std::string csv = read_all(out / "ladder.csv");
-  EXPECT_NE(csv.find("C1,holds,forward,task_score,ruda,mes,320,2568,5,5,1.2,0.4,0.92,0.01,0.02\n"),
-            std::string::npos)
+  EXPECT_NE(
+      csv.find("C1,holds,forward,task_score,ruda,mes,320,2568,5,5,1.2,0.4,0.92,0.01,0.02,8\n"),
+      std::string::npos)
       << csv;
   // every claim of the first grid when none is named; a claim without pairs has its status
   const ScaleLadder all = read_scale_ladder({small.string(), big.string()}, {});
@@ -117,11 +122,32 @@ TEST(ScaleLadderTest, WhatIsNotAFinishedGridIsRefusedByName) {
               read_scale_ladder({a.string(), (root / "none").string()}, {});
             }),
             (root / "none").string() + " is not a grid of ruda reproduce (no runs/)");
-  write(b / "claims.json", "[{\"id\": \"C1\", \"status\": \"holds\", \"pairs\": [{\"task\": 1}]}]");
+  write(b / "claims.json",
+        "[{\"id\": \"C1\", \"status\": \"holds\", \"threshold\": 0.05, "
+        "\"seeds_needed\": 5, \"pairs\": [{\"task\": 1}]}]");
   EXPECT_EQ(error_message([&] {
               read_scale_ladder({a.string(), b.string()}, {});
             }),
             (b / "claims.json").string() + ": claim C1: 'task' must be a string");
+  write(b / "claims.json", "[{\"id\": \"C1\", \"status\": \"holds\", \"pairs\": []}]");
+  EXPECT_EQ(error_message([&] {
+              read_scale_ladder({a.string(), b.string()}, {});
+            }),
+            (b / "claims.json").string() + ": claim C1: no 'threshold'");
+  json bad = claims;
+  bad[0]["threshold"] = 2;
+  write(b / "claims.json", bad.dump());
+  EXPECT_EQ(error_message([&] {
+              read_scale_ladder({a.string(), b.string()}, {});
+            }),
+            (b / "claims.json").string() + ": claim C1: 'threshold' must be in (0, 1)");
+  bad = claims;
+  bad[0]["pairs"][0]["u"] = 26;  // above n_greater n_lesser = 25
+  write(b / "claims.json", bad.dump());
+  EXPECT_EQ(error_message([&] {
+              read_scale_ladder({a.string(), b.string()}, {});
+            }),
+            (b / "claims.json").string() + ": claim C1: 'u' must lie in [0, n_greater n_lesser]");
   write(b / "claims.json", "[{\"id\": \"../../x\", \"status\": \"holds\", \"pairs\": []}]");
   EXPECT_EQ(error_message([&] {
               read_scale_ladder({b.string(), a.string()}, {});

@@ -158,5 +158,29 @@ TEST(StatisticsTest, MedianAndQuartilesOfEmptyOrNaNAreNaN) {
   EXPECT_TRUE(std::isnan(q[0]) && std::isnan(q[1]));
 }
 
+TEST(StatisticsTest, NormalQuantileInvertsTheNormalLaw) {
+  EXPECT_NEAR(normal_quantile(0.975), 1.959963985, 1e-9);
+  EXPECT_NEAR(normal_quantile(0.8), 0.841621234, 1e-9);
+  EXPECT_NEAR(normal_quantile(0.5), 0, 1e-12);
+  EXPECT_NEAR(normal_quantile(1e-6), -4.753424309, 1e-8);
+  EXPECT_DOUBLE_EQ(normal_quantile(0.1), -normal_quantile(0.9));
+  for (double bad : {0.0, 1.0, -0.5, std::nan("")})
+    EXPECT_THROW(normal_quantile(bad), std::invalid_argument) << bad;
+}
+
+TEST(StatisticsTest, SeedsForPowerFollowNoethersApproximation) {
+  // (1.959964 + 0.841621)^2 / (6 * 0.25^2) = 20.93: 21 seeds a variant at A = 0.75
+  EXPECT_EQ(rank_sum_seeds_for_power(0.75, 0.05, 0.8), 21);
+  // a stricter level or a smaller effect asks more; no effect the claimed way asks none
+  EXPECT_GT(rank_sum_seeds_for_power(0.75, 0.002, 0.8), 21);
+  EXPECT_GT(rank_sum_seeds_for_power(0.6, 0.05, 0.8), 100);
+  EXPECT_EQ(rank_sum_seeds_for_power(0.5, 0.05, 0.8), 0);
+  EXPECT_EQ(rank_sum_seeds_for_power(0.2, 0.05, 0.8), 0);
+  EXPECT_EQ(rank_sum_seeds_for_power(1.0, 0.05, 0.8), 6);  // 7.85 / 1.5 = 5.23
+  EXPECT_THROW(rank_sum_seeds_for_power(0.7, 0.0, 0.8), std::invalid_argument);
+  EXPECT_THROW(rank_sum_seeds_for_power(0.7, 0.05, 1.0), std::invalid_argument);
+  EXPECT_THROW(rank_sum_seeds_for_power(std::nan(""), 0.05, 0.8), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ruda
