@@ -2,8 +2,9 @@
 //
 //   claims.json       one object per claim: id, status, p, p_adjusted, threshold, the groups'
 //                     medians and quartiles (claims.h)
-//   reproduction.md   the scale the runs were made at, the projected time of the paper's own
-//                     scale, a table of claims and statuses, and every pair's test
+//   reproduction.md   the scale the runs were made at (beside the paper's), how long the paper's
+//                     evaluations would take at the runs' rate, a table of claims and
+//                     statuses, and every pair's test
 #pragma once
 
 #include <string>

@@ -63,8 +63,8 @@ struct RunConfig {
   double learning_rate = qd_defaults().encoder.learning_rate;
   // the auto-encoder's training, by default the lab's (qd/nn/conv_autoencoder.h): the training
   // rows in one batch, stopped when the validation error's window has risen, Adam anew at each
-  // training. "patience" with batch 128, 50 epochs and no reset: the training of
-  // REPRODUCTION.md's grid (docs/qd-core.md)
+  // training. "patience" with batch 128, 50 epochs and no reset: ruda's earlier training
+  // (docs/qd-core.md)
   int encoder_batch_size = qd_defaults().encoder.batch_size;
   int encoder_max_epochs = qd_defaults().encoder.max_epochs;
   // "window" (the lab's) or "patience"
