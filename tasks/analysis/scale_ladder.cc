@@ -318,9 +318,15 @@ std::vector<std::string> write_scale_ladder(const ScaleLadder& l, const std::str
         "largest grid's A (Noether's approximation, which asks too many when A is near 1; never "
         "fewer than the claim's seeds needed; - when A is not above 0.5). A from 5 runs a side "
         "is itself uncertain: read it as an order of magnitude.\n\n";
+  // the decades around the grids, so the dashed 0.5 spans the whole axis (a function is drawn
+  // over the data's range when the range is autoscaled)
+  const double lo = std::pow(10.0, std::floor(std::log10(l.rungs.front().evaluations)));
+  const double hi = std::pow(10.0, std::ceil(std::log10(l.rungs.back().evaluations) + 1e-9));
   std::string script =
       "set terminal pngcairo size 1000,600 font ',10' noenhanced\nset datafile separator ','\n"
-      "set logscale x\nset xlabel 'evaluations a run (log scale)'\nset ylabel 'effect A'\n"
+      "set logscale x\nset xrange [" +
+      format_number(lo, 10) + ":" + format_number(hi, 10) +
+      "]\nset xlabel 'evaluations a run (log scale)'\nset ylabel 'effect A'\n"
       "set yrange [0:1]\nset grid\nset key outside below\n";
   std::vector<std::string> figures;
   for (const auto& c : l.claims) {
