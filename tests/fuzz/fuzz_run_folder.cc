@@ -3,6 +3,7 @@
 // parsing and the checks that the files agree with one another.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -44,23 +45,42 @@ void put(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;  // plain writes: speed
 }
 
+const std::vector<ArchiveFile>& files() {
+  static const std::vector<ArchiveFile> f = consistent_archive();
+  return f;
+}
+
+// the process's run folder, written once
+const fs::path& scratch() {
+  static const fs::path d = [] {
+    const fs::path p =
+        fs::temp_directory_path() / ("ruda-fuzz-run-folder-" + std::to_string(getpid()));
+    fs::create_directories(p / "archive");
+    for (const ArchiveFile& f : files()) put(p / "archive" / f.name, f.bytes);
+    return p;
+  }();
+  return d;
+}
+
+void remove_scratch() {
+  std::error_code ignored;
+  fs::remove_all(scratch(), ignored);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::vector<ArchiveFile> files = consistent_archive();
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("ruda-fuzz-run-folder-" + std::to_string(getpid()));
-    fs::create_directories(d / "archive");
-    for (const ArchiveFile& f : files) put(d / "archive" / f.name, f.bytes);
-    return d;
-  }();
+  // registered after scratch() exists, so it runs before the path is destroyed: a corpus
+  // replay (or a fuzzing run that exits normally) leaves nothing under the temporary directory
+  static const int registered = (scratch(), std::atexit(remove_scratch));
+  (void)registered;
+  const fs::path& dir = scratch();
   if (size == 0) return 0;
-  const ArchiveFile& replaced = files[data[0] % files.size()];
+  const ArchiveFile& replaced = files()[data[0] % files().size()];
   put(dir / "archive" / replaced.name,
       std::string(reinterpret_cast<const char*>(data) + 1, size - 1));
   ruda::fuzz::expect_clean(data, size, [](const std::string&) {
-    const ruda::ArchiveRecords a = ruda::read_archive_folder(dir.string());
+    const ruda::ArchiveRecords a = ruda::read_archive_folder(scratch().string());
     if (a.in_buffer.size() != a.elites.size() ||
         static_cast<std::size_t>(a.descriptors.rows()) != a.elites.size()) {
       std::abort();  // accepted files must agree
