@@ -135,7 +135,9 @@ int rank_sum_seeds_for_power(double effect, double alpha, double power) {
     throw std::invalid_argument("seeds for power need alpha and power in (0, 1), A in [0, 1]");
   if (effect <= 0.5) return 0;
   const double z = normal_quantile(1 - alpha / 2) + normal_quantile(power);
-  return static_cast<int>(std::ceil(z * z / (6 * (effect - 0.5) * (effect - 0.5)) - 1e-9));
+  const double n = std::ceil(z * z / (6 * (effect - 0.5) * (effect - 0.5)) - 1e-9);
+  return n < std::numeric_limits<int>::max() ? static_cast<int>(n)
+                                             : std::numeric_limits<int>::max();
 }
 
 }  // namespace ruda

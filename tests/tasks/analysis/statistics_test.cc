@@ -177,6 +177,7 @@ TEST(StatisticsTest, SeedsForPowerFollowNoethersApproximation) {
   EXPECT_EQ(rank_sum_seeds_for_power(0.5, 0.05, 0.8), 0);
   EXPECT_EQ(rank_sum_seeds_for_power(0.2, 0.05, 0.8), 0);
   EXPECT_EQ(rank_sum_seeds_for_power(1.0, 0.05, 0.8), 6);  // 7.85 / 1.5 = 5.23
+  EXPECT_EQ(rank_sum_seeds_for_power(0.5 + 1e-12, 0.05, 0.8), std::numeric_limits<int>::max());
   EXPECT_THROW(rank_sum_seeds_for_power(0.7, 0.0, 0.8), std::invalid_argument);
   EXPECT_THROW(rank_sum_seeds_for_power(0.7, 0.05, 1.0), std::invalid_argument);
   EXPECT_THROW(rank_sum_seeds_for_power(std::nan(""), 0.05, 0.8), std::invalid_argument);
