@@ -56,6 +56,11 @@ void write_scale(std::ostream& md, const std::vector<RunRecord>& runs,
   const RunConfig paper_config;  // the paper's protocol: ruda's defaults
   const ScheduleCounts paper = schedule_counts(paper_config.variant_config().loop,
                                                paper_config.task_period, paper_config.iterations);
+  // in the table and in the sentence below it
+  const std::string targets =
+      distinct(runs, [](const RunRecord& r) { return std::to_string(r.config.resolved_target()); });
+  const std::string encoder_updates = distinct(
+      runs, [](const RunRecord& r) { return std::to_string(schedule_of(r).encoder_updates); });
   md << "## Scale\n\n"
      << "| | these runs | the paper |\n|---|---|---|\n"
      << "| engine | " << distinct(runs, [](const RunRecord& r) { return r.config.engine; })
@@ -73,17 +78,12 @@ void write_scale(std::ostream& md, const std::vector<RunRecord>& runs,
      << "| batch size | "
      << distinct(runs, [](const RunRecord& r) { return std::to_string(r.config.batch_size); })
      << " | 128 |\n"
-     << "| archive target | "
-     << distinct(runs,
-                 [](const RunRecord& r) { return std::to_string(r.config.resolved_target()); })
-     << " | 5000 (navigation 1500) |\n"
+     << "| archive target | " << targets << " | 5000 (navigation 1500) |\n"
      << "| alpha | "
      << distinct(runs, [](const RunRecord& r) { return format_number(r.config.alpha, 4); })
      << " | 5e-06 |\n"
-     << "| encoder updates a run (RUDA, AURORA) | "
-     << distinct(runs,
-                 [](const RunRecord& r) { return std::to_string(schedule_of(r).encoder_updates); })
-     << " | " << paper.encoder_updates << " |\n"
+     << "| encoder updates a run (RUDA, AURORA) | " << encoder_updates << " | "
+     << paper.encoder_updates << " |\n"
      << "| task-solver calls a run (RUDA, R-MeS) | "
      << distinct(runs,
                  [](const RunRecord& r) { return std::to_string(schedule_of(r).solver_calls); })
@@ -104,13 +104,8 @@ void write_scale(std::ostream& md, const std::vector<RunRecord>& runs,
      << context.parallel_runs << " run(s) at a time on " << std::thread::hardware_concurrency()
      << " cores), the paper's evaluations would take **" << format_number(per_run_s / 3600, 3)
      << " h** a run and its 150 runs **" << format_number(protocol_s / 86400, 3)
-     << " days**. That is this grid's mix of work, not the paper's (a run here: "
-     << distinct(runs,
-                 [](const RunRecord& r) { return std::to_string(schedule_of(r).encoder_updates); })
-     << " encoder updates on archives of "
-     << distinct(runs,
-                 [](const RunRecord& r) { return std::to_string(r.config.resolved_target()); })
-     << " elites, " << c.batch_size
+     << " days**. That is this grid's mix of work, not the paper's (a run here: " << encoder_updates
+     << " encoder updates on archives of " << targets << " elites, " << c.batch_size
      << " offspring an iteration; the paper's: " << paper.encoder_updates
      << " updates on 5000, 128): `ruda bench --qd` projects the paper's "
         "run from each part's cost measured at its archive size and batch (docs/performance.md, "
