@@ -11,6 +11,22 @@ namespace ruda {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// a folder that is empty or holds only what a process killed while writing leaves (a start
+// killed while writing its first file): a new run may take it
+bool empty_but_for_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  bool only = true;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    only &= entry.is_regular_file(ec) && is_atomic_temporary(entry.path().filename().string());
+  }
+  return only && !ec;
+}
+
+}  // namespace
+
 const char* run_state_name(RunState state) {
   switch (state) {
     case RunState::kNew:
@@ -29,9 +45,10 @@ const char* run_state_name(RunState state) {
 
 RunState RunFolder::state() const {
   std::error_code ec;
-  if (!fs::exists(dir_, ec) || (fs::is_directory(dir_, ec) && fs::is_empty(dir_, ec)))
-    return RunState::kNew;
-  if (!fs::exists(config(), ec)) return RunState::kNotARun;
+  if (!fs::exists(dir_, ec)) return RunState::kNew;
+  if (!fs::exists(config(), ec)) {
+    return empty_but_for_temporaries(dir_) ? RunState::kNew : RunState::kNotARun;
+  }
   if (fs::exists(summary(), ec)) return RunState::kFinished;
   return fs::exists(checkpoint(), ec) ? RunState::kUnfinished : RunState::kStarted;
 }
@@ -61,12 +78,7 @@ void RunFolder::prepare_new() const {
   std::error_code ec;
   if (fs::exists(dir_, ec)) {
     if (!fs::is_directory(dir_)) throw std::runtime_error(dir + " exists and is not a folder");
-    bool only_temporaries = true;
-    for (const auto& entry : fs::directory_iterator(dir_)) {
-      only_temporaries &=
-          entry.is_regular_file() && is_atomic_temporary(entry.path().filename().string());
-    }
-    if (only_temporaries) remove_atomic_temporaries(dir);
+    if (empty_but_for_temporaries(dir_)) remove_atomic_temporaries(dir);
     if (!fs::is_empty(dir_)) {
       throw std::runtime_error(dir +
                                " exists and is not empty (resume it with --resume, or "

@@ -19,7 +19,7 @@
 namespace ruda {
 
 enum class RunState {
-  kNew,         // absent or empty: a run can start there
+  kNew,         // absent, empty, or only a killed start's temporaries: a run can start there
   kStarted,     // config.json and no checkpoint: a resume starts it over from its config
   kUnfinished,  // a checkpoint and no summary.json: a resume continues from the checkpoint
   kFinished,    // summary.json

@@ -183,9 +183,10 @@ start_run() {
   elif [ -e "$dir/)"
     << RunFolder::kCheckpoint << R"(" ]; then
     set -- "$1" run --resume "$dir" --threads "$threads"
-  elif [ -e "$dir" ]; then
-    rm -rf "$dir"
-  fi
+  elif [ -e "$dir/)"
+    << RunFolder::kConfig << R"(" ]; then
+    rm -rf "$dir"  # started, no checkpoint: ruda's own files only
+  fi  # anything else ruda run takes if empty (or a killed start's temporaries), or refuses
   echo "$dir: $*"
   exec "${launch[@]}" "$@" >> "$log" 2>&1
 }

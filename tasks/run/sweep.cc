@@ -58,48 +58,65 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency() /
                                                                  static_cast<unsigned>(o.jobs)));
   const std::string threads = std::to_string(plan.threads_per_run);
+  // every run folder is checked before any is removed, so a refused sweep removes nothing
+  struct PlannedRun {
+    std::string task, variant, name, dir;
+    std::uint64_t seed;
+    RunState state;
+  };
+  std::vector<PlannedRun> runs;
   for (const auto& t : o.tasks) {
     for (const auto& v : o.variants) {
       for (auto seed : o.seeds) {
         const std::string name = t + "-" + v + "-s" + std::to_string(seed);
         const std::string dir = (out / "runs" / name).string();
-        plan.run_dirs.push_back(dir);
-        // a run kept or resumed must be on the engine asked for: a grid is one engine's; and of
-        // this robot revision: a grid is one robot's
         const RunFolder run(dir);
-        const bool kept = run.finished() || fs::exists(run.checkpoint());
-        if (kept && run.is_run()) {
+        const RunState state = run.state();
+        // a folder is replaced only when it holds nothing but what a run's start writes
+        if (state == RunState::kNotARun) {
+          throw std::invalid_argument(dir +
+                                      " holds files and no config.json, so it is not a run: "
+                                      "the sweep will not replace it; move it or give the sweep "
+                                      "another --out");
+        }
+        // a run kept or resumed must be of this robot revision (a grid is one robot's) and on
+        // the engine asked for (a grid is one engine's)
+        if (state == RunState::kFinished || state == RunState::kUnfinished) {
           const int revision = config_file_robot_revision(run.config().string());
           if (revision != kRobotRevision) {
             throw std::invalid_argument(
                 dir + " was run on robot revision " + std::to_string(revision) + ", not " +
                 std::to_string(kRobotRevision) + " (CHANGELOG.md): give the sweep another --out");
           }
-        }
-        if (kept && !o.engine.empty() && run.is_run()) {
-          RunConfig c;
-          read_config_file(run.config().string(), c);
-          if (c.engine != o.engine) {
-            throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
-                                        ": give the sweep another --out");
+          if (!o.engine.empty()) {
+            RunConfig c;
+            read_config_file(run.config().string(), c);
+            if (c.engine != o.engine) {
+              throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
+                                          ": give the sweep another --out");
+            }
           }
         }
-        if (run.finished()) continue;
-        std::vector<std::string> args = {ruda, "run"};
-        if (fs::exists(run.checkpoint())) {
-          args.insert(args.end(), {"--resume", dir, "--threads", threads});
-        } else {
-          fs::remove_all(dir);  // a run that never reached its first checkpoint starts over
-          args.insert(args.end(),
-                      {"--task", t, "--variant", v, "--seed", std::to_string(seed), "--iterations",
-                       std::to_string(o.iterations), "--threads", threads});
-          if (!o.config.empty()) args.insert(args.end(), {"--config", o.config});
-          if (!o.engine.empty()) args.insert(args.end(), {"--engine", o.engine});
-          args.insert(args.end(), {"--out", dir});
-        }
-        plan.jobs.push_back({args, (out / "logs" / (name + ".log")).string()});
+        runs.push_back({t, v, name, dir, seed, state});
       }
     }
+  }
+  for (const auto& r : runs) {
+    plan.run_dirs.push_back(r.dir);
+    if (r.state == RunState::kFinished) continue;
+    std::vector<std::string> args = {ruda, "run"};
+    if (r.state == RunState::kUnfinished) {
+      args.insert(args.end(), {"--resume", r.dir, "--threads", threads});
+    } else {
+      fs::remove_all(r.dir);  // new, or stopped before its first checkpoint: starts over
+      args.insert(args.end(),
+                  {"--task", r.task, "--variant", r.variant, "--seed", std::to_string(r.seed),
+                   "--iterations", std::to_string(o.iterations), "--threads", threads});
+      if (!o.config.empty()) args.insert(args.end(), {"--config", o.config});
+      if (!o.engine.empty()) args.insert(args.end(), {"--engine", o.engine});
+      args.insert(args.end(), {"--out", r.dir});
+    }
+    plan.jobs.push_back({args, (out / "logs" / (r.name + ".log")).string()});
   }
   return plan;
 }

@@ -1,6 +1,7 @@
 // A sweep: a grid of runs (tasks x variants x seeds) in one folder, resumable: a finished run is
 // kept, an interrupted one resumed from its checkpoint, one that never reached a checkpoint
-// started again. Each run is `ruda run` in a process of its own, its output in logs/.
+// started again; a folder there that is not a run (files and no config.json) is refused, never
+// replaced. Each run is `ruda run` in a process of its own, its output in logs/.
 #pragma once
 
 #include <cstdint>

@@ -23,6 +23,8 @@ TEST(RunFolderTest, StatesFollowTheFilesARunWrites) {
   const RunFolder run(root / "run");
   EXPECT_EQ(run.state(), RunState::kNew);  // empty
   EXPECT_FALSE(run.is_run());
+  touch(root / "run" / "config.json.tmp-a1b2c3");  // a start killed writing its first file
+  EXPECT_EQ(run.state(), RunState::kNew);
   touch(root / "run" / "notes.txt");
   EXPECT_EQ(run.state(), RunState::kNotARun);
   touch(run.config(), RunConfig().to_json().dump());

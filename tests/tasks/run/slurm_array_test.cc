@@ -204,6 +204,7 @@ TEST(SlurmArrayTest, AFinishedGridHasNoArrayOnlyItsAnalysis) {
   SweepOptions opts = four_runs(out, 1);
   for (const auto& d : plan_sweep(opts, kRuda).run_dirs) {
     fs::create_directories(d);
+    std::ofstream(fs::path(d) / "config.json") << R"({"robot_revision": 2})";
     std::ofstream(fs::path(d) / "summary.json") << "{}";
   }
   const SweepPlan plan = plan_sweep(opts, kRuda);
@@ -295,10 +296,18 @@ TEST(SlurmArrayTest, AnArrayTaskRunsItsLinesAndARequeuedOneResumes) {
             "run --resume " + plan.run_dirs[2] + " --threads 2\n");
   EXPECT_FALSE(fs::exists(fs::path(plan.run_dirs[3]) / "args"));
   fs::create_directories(plan.run_dirs[0]);
+  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json") << "{}";
   std::ofstream(fs::path(plan.run_dirs[0]) / "stale") << "x";
   ASSERT_EQ(run_task(0), 0) << read_all(root / "task.out");
   EXPECT_FALSE(fs::exists(fs::path(plan.run_dirs[0]) / "stale"));
   EXPECT_TRUE(fs::exists(fs::path(plan.run_dirs[0]) / "args"));
+  // a folder that is not a run (no config.json) is never removed: ruda run decides (and refuses
+  // a folder holding anything but its own temporaries)
+  fs::remove_all(plan.run_dirs[1]);
+  fs::create_directories(plan.run_dirs[1]);
+  std::ofstream(fs::path(plan.run_dirs[1]) / "notes.txt") << "mine";
+  ASSERT_EQ(run_task(0), 0) << read_all(root / "task.out");
+  EXPECT_EQ(read_all(fs::path(plan.run_dirs[1]) / "notes.txt"), "mine");
   // each run's output goes to its log, as in a local sweep
   EXPECT_TRUE(fs::exists(plan.jobs[0].log));
   fs::remove_all(root);

@@ -151,10 +151,12 @@ TEST(SweepTest, AFinishedRunIsKeptAnInterruptedOneResumedAnOtherRestarted) {
   o.seeds = {1, 2, 3};
   const fs::path runs = out / "runs";
   // seed 1 finished, seed 2 checkpointed, seed 3 stopped before its first checkpoint
-  fs::create_directories(runs / "forward-hc-s1");
+  for (const char* s : {"forward-hc-s1", "forward-hc-s2"}) {
+    fs::create_directories(runs / s);
+    std::ofstream(runs / s / "config.json") << R"({"robot_revision": 2})";
+  }
   std::ofstream(runs / "forward-hc-s1" / "summary.json") << "{}";
   std::ofstream(runs / "forward-hc-s1" / "checkpoint.bin") << "final";
-  fs::create_directories(runs / "forward-hc-s2");
   std::ofstream(runs / "forward-hc-s2" / "checkpoint.bin") << "partial";
   std::ofstream(runs / "forward-hc-s2" / "progress.csv") << "iteration\n1\n";
   fs::create_directories(runs / "forward-hc-s3");
@@ -173,6 +175,32 @@ TEST(SweepTest, AFinishedRunIsKeptAnInterruptedOneResumedAnOtherRestarted) {
   EXPECT_EQ(read_all(runs / "forward-hc-s1" / "checkpoint.bin"), "final");
   EXPECT_EQ(read_all(runs / "forward-hc-s2" / "progress.csv"), "iteration\n1\n");
   EXPECT_FALSE(fs::exists(s3));
+  fs::remove_all(out);
+}
+
+TEST(SweepTest, AFolderThatIsNotARunIsRefusedAndNothingIsRemoved) {
+  const fs::path out = fresh_folder("sweep-not-a-run");
+  SweepOptions o = small_grid(out);
+  o.tasks = {"forward"};
+  o.variants = {"hc"};
+  o.seeds = {1, 2};
+  const fs::path runs = out / "runs";
+  // seed 1 stopped before its first checkpoint (it would start over); seed 2's folder holds a
+  // user's file under the run's name
+  fs::create_directories(runs / "forward-hc-s1");
+  std::ofstream(runs / "forward-hc-s1" / "config.json") << "{}";
+  fs::create_directories(runs / "forward-hc-s2");
+  std::ofstream(runs / "forward-hc-s2" / "notes.txt") << "mine";
+  try {
+    plan_sweep(o, kRuda);
+    FAIL() << "a folder that is not a run was planned over";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find((runs / "forward-hc-s2").string()), std::string::npos) << message;
+    EXPECT_NE(message.find("not a run"), std::string::npos) << message;
+  }
+  EXPECT_EQ(read_all(runs / "forward-hc-s2" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(runs / "forward-hc-s1" / "config.json"));  // checked before removing
   fs::remove_all(out);
 }
 
