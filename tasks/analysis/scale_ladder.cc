@@ -178,13 +178,16 @@ std::string ladder_csv(const ScaleLadder& l) {
 }
 
 // how a pair's effect moves from the smallest grid to the largest: rising (toward the claimed
-// direction), falling or flat (within 0.05), and on which side of 0.5 it ends
+// direction), falling or flat (within 0.05), and where it ends: the claimed way, against the
+// claim, or near even (within 0.05 of 0.5)
 std::string trend(const std::vector<const LadderPoint*>& pts) {
   if (pts.size() < 2) return "one scale";
   const double first = pts.front()->effect, last = pts.back()->effect;
-  const std::string side = last > 0.5 ? "as claimed" : last < 0.5 ? "against the claim" : "even";
-  if (std::abs(last - first) < 0.05) return "flat, " + side;
-  return (last > first ? "rising, " : "falling, ") + side;
+  const std::string end = std::abs(last - 0.5) < 0.05 ? "ends near even"
+                          : last > 0.5                ? "ends as claimed"
+                                                      : "ends against the claim";
+  if (std::abs(last - first) < 0.05) return "flat, " + end;
+  return (last > first ? "rising, " : "falling, ") + end;
 }
 
 void write_claim_table(const ScaleLadder& l, const std::string& claim, std::ostream& md) {
@@ -311,13 +314,20 @@ std::vector<std::string> write_scale_ladder(const ScaleLadder& l, const std::str
     md << "| " << r.folder << " | " << ints(r.iterations) << " | " << ints(r.seeds) << " | "
        << r.runs << " | " << format_number(r.evaluations, 6) << " |\n";
   }
+  // the fewest runs a side behind any A of the tables, for the caution below
+  std::size_t fewest = 0;
+  for (const auto& p : l.points) {
+    const std::size_t n = std::min(p.n_greater, p.n_lesser);
+    fewest = fewest == 0 ? n : std::min(fewest, n);
+  }
   md << "\nTrend: how A moves from the smallest grid to the largest (rising: toward the claimed "
-        "direction; flat: within 0.05), and on which side of 0.5 it ends. Seeds for 80 % power: "
+        "direction; flat: within 0.05), and where it ends (as claimed, against the claim, or "
+        "near even: within 0.05 of 0.5). Seeds for 80 % power: "
         "how many runs a variant would make the pair significant at the claim's threshold over "
         "its pairs (Bonferroni, Holm's strictest step) four times in five, were the effect the "
         "largest grid's A (Noether's approximation, which asks too many when A is near 1; never "
-        "fewer than the claim's seeds needed; - when A is not above 0.5). A from 5 runs a side "
-        "is itself uncertain: read it as an order of magnitude.\n\n";
+        "fewer than the claim's seeds needed; - when A is not above 0.5). A from "
+     << fewest << " runs a side is itself uncertain: read it as an order of magnitude.\n\n";
   // the decades around the grids, so the dashed 0.5 spans the whole axis (a function is drawn
   // over the data's range when the range is autoscaled)
   const double lo = std::pow(10.0, std::floor(std::log10(l.rungs.front().evaluations)));

@@ -84,13 +84,14 @@ TEST(ScaleLadderTest, TheEffectAgainstScaleClaimByClaim) {
   EXPECT_TRUE(fs::file_size(out / "ladder-C1.png") > 0);
   const std::string md = read_all(out / "ladder.md");
   EXPECT_NE(md.find("| forward task_score: ruda > mes | 0.5 vs 0.45, A 0.6, p 0.4 (Holm 0.8) | "
-                    "1.2 vs 0.4, A 0.92, p 0.01 (Holm 0.02) | rising, as claimed | 8 |"),
+                    "1.2 vs 0.4, A 0.92, p 0.01 (Holm 0.02) | rising, ends as claimed | 8 |"),
             std::string::npos)
       << md;
   // 80 % power at A 0.92, alpha 0.05 over 1 pair: (1.96 + 0.84)^2 / (6 * 0.42^2) = 7.4
   EXPECT_EQ(l.points[1].seeds_for_power(), 8);
   EXPECT_EQ(l.points[0].seeds_for_power(), 131);  // A 0.6: 7.85 / 0.06
   EXPECT_NE(md.find("| claim's status | not significant | holds | | |"), std::string::npos);
+  EXPECT_NE(md.find("A from 5 runs a side"), std::string::npos);
   const std::string csv = read_all(out / "ladder.csv");
   EXPECT_NE(
       csv.find("C1,holds,forward,task_score,ruda,mes,320,2568,5,5,1.2,0.4,0.92,0.01,0.02,8\n"),
@@ -100,6 +101,24 @@ TEST(ScaleLadderTest, TheEffectAgainstScaleClaimByClaim) {
   const ScaleLadder all = read_scale_ladder({small.string(), big.string()}, {});
   EXPECT_EQ(all.claims, (std::vector<std::string>{"C1", "C3"}));
   EXPECT_EQ(all.statuses.at("C3"), (std::vector<std::string>{"not tested", "not tested"}));
+  fs::remove_all(root);
+}
+
+TEST(ScaleLadderTest, AnEffectThatEndsNearEvenIsCalledSo) {
+  const fs::path root = fresh_folder("ladder-even");
+  // A 0.8 at the small grid, 0.52 at the large one: falling, and ending with no effect
+  const fs::path small =
+      grid(root, "small", 80, 648,
+           json::array({claim("C3", "not significant", json::array({pair(20, 0.15, 0.6, 0.4)}))}));
+  const fs::path big =
+      grid(root, "big", 320, 2568,
+           json::array({claim("C3", "not significant", json::array({pair(13, 1, 0.5, 0.49)}))}));
+  const ScaleLadder l = read_scale_ladder({small.string(), big.string()}, {});
+  const fs::path out = root / "out";
+  fs::create_directories(out);
+  write_scale_ladder(l, out.string());
+  const std::string md = read_all(out / "ladder.md");
+  EXPECT_NE(md.find("| falling, ends near even |"), std::string::npos) << md;
   fs::remove_all(root);
 }
 
