@@ -11,6 +11,7 @@
 #include "engine/dart/dart_evaluator.h"
 #include "engine/episode.h"
 #include "engine/mujoco_model.h"
+#include "engine/mujoco_simulator.h"
 #include "engine/servo_step.h"
 
 namespace ruda {
@@ -171,12 +172,60 @@ ReferenceCase servo_in_the_air(const mjModel* hexapod, double dt, const std::str
   return c;
 }
 
+// the open-loop tripod gait's joint targets at time t: legs 0, 2, 4 and 1, 3, 5 half a period
+// apart at the lab's 1 s period (AURORA's hexapod_controller_simple), hips swinging +-pi/8 and
+// knees (with the ankles, the lab's leg) at pi/16 in stance, lifted pi/8 in the forward swing
+void tripod_targets(const EpisodePlan& plan, double t, double* targets) {
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double phase = 2 * M_PI * t + (leg % 2 ? M_PI : 0);
+    const double side = leg < 3 ? -1 : 1;  // legs 0-2 on the right: mirrored hips
+    const double alpha = side * (M_PI / 8) * std::sin(phase);
+    const double beta = M_PI / 16 - (M_PI / 8) * std::max(0.0, std::cos(phase));
+    targets[3 * leg] = plan.layout.joint_sign[0] * alpha;
+    targets[3 * leg + 1] = plan.layout.joint_sign[1] * beta;
+    targets[3 * leg + 2] = plan.layout.joint_sign[2] * beta;
+  }
+}
+
+// the torso's x after an episode's length of the tripod gait on sim, by the servo law
+double walk_tripod(EpisodeSimulator& sim, const EpisodePlan& plan) {
+  sim.reset();
+  sim.prepare();
+  std::array<double, kServos> targets{};
+  for (int i = 0; i < plan.total_steps; ++i) {
+    tripod_targets(plan, i * plan.timestep, targets.data());
+    servo_commands(plan.servo, targets.data(), sim.qpos(), plan.timestep, sim.ctrl());
+    sim.step();
+  }
+  return sim.qpos()[plan.layout.root_qpos];
+}
+
+ReferenceCase tripod_gait(const mjModel* hexapod, double dt, const std::string& collision) {
+  // a clean gait, where random controllers slide and tumble (docs/engines.md "Where the engines
+  // agree"): the feet land and push off without sliding, so the engines should agree on it
+  ModelPtr m = with_timestep(hexapod, dt);
+  const EpisodePlan plan = make_episode_plan(m.get());
+  DataPtr d = make_data(m.get());
+  MujocoSimulator mujoco(m.get(), plan, d.get());
+  auto dart = make_dart_model(m.get(), {dt, collision})->make_simulator();
+  ReferenceCase c = named_case("tripod gait", "torso x after 3 s of a 1 Hz tripod gait", "m");
+  c.expected = kNone;
+  c.mujoco = walk_tripod(mujoco, plan);
+  c.dart = walk_tripod(*dart, plan);
+  c.tolerance = 0.1 * std::abs(c.dart);
+  // a robot that does not walk would agree trivially: both must cover 0.3 m
+  c.passes = c.mujoco >= 0.3 && c.dart >= 0.3 && std::abs(c.mujoco - c.dart) <= c.tolerance;
+  c.note = "no analytic answer: open-loop, the lab's gait period; within 10 % of DART's distance";
+  return c;
+}
+
 }  // namespace
 
 std::vector<ReferenceCase> run_reference_cases(const mjModel* hexapod, double timestep,
                                                const std::string& collision) {
   return {free_fall(timestep, collision), standing(hexapod, timestep, collision),
-          swinging_leg(timestep, collision), servo_in_the_air(hexapod, timestep, collision)};
+          swinging_leg(timestep, collision), servo_in_the_air(hexapod, timestep, collision),
+          tripod_gait(hexapod, timestep, collision)};
 }
 
 nlohmann::json to_json(const ReferenceCase& c) {

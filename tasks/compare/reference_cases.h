@@ -6,6 +6,8 @@
 //                   1 rad: relative drift of total energy over 5 s
 //   servo in the air  the hexapod far above the floor, every joint swung +-6 dt rad by the
 //                   servo: the largest joint-angle gap between the engines (the servo alone)
+//   tripod gait     the hexapod walking an open-loop tripod gait for 3 s: each engine's torso x,
+//                   within 10 % of each other (a gait, where random controllers slide)
 #pragma once
 
 #include <mujoco/mujoco.h>

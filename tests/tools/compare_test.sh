@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ruda compare on 5 random controllers at two timesteps writes every file it names, with one
-# row per controller and passing reference cases.
+# row per controller and passing reference cases (the tripod gait among them).
 set -euo pipefail
 ruda=$1
 out=$2
@@ -19,6 +19,8 @@ for p in "$out"/*.png; do
 done
 if ls -A "$out" | grep -q -E 'partial|\.gp|\.tmp-'; then echo "temporary files left"; exit 1; fi
 grep -q '"passes": true' "$out/compare.json"
+# the five known-answer cases at each timestep, the tripod gait among them (it walks alike on both)
+[ "$(grep -c '"name": "tripod gait"' "$out/compare.json")" -eq 2 ] || { echo "no tripod gait case"; exit 1; }
 if grep -q '"passes": false' "$out/compare.json"; then echo "a reference case failed"; exit 1; fi
 grep -q "MuJoCo/DART" "$out.log"
 # a path is data, never code: a backquoted --out runs no command and gets its plots
