@@ -201,8 +201,8 @@ double walk_tripod(EpisodeSimulator& sim, const EpisodePlan& plan) {
 }
 
 ReferenceCase tripod_gait(const mjModel* hexapod, double dt, const std::string& collision) {
-  // a clean gait, where random controllers slide and tumble (docs/engines.md "Where the engines
-  // agree"): the feet land and push off without sliding, so the engines should agree on it
+  // a gait, where random controllers slide and tumble (docs/engines.md "Where the engines
+  // agree"): its feet land and push off, and there the two contact models should agree
   ModelPtr m = with_timestep(hexapod, dt);
   const EpisodePlan plan = make_episode_plan(m.get());
   DataPtr d = make_data(m.get());
