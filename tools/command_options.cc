@@ -79,7 +79,7 @@ Controllers load_controllers(const std::string& run, const std::string& select,
   c.model = model;
   if (!run.empty()) {
     RunConfig config;
-    read_config_file(run + "/config.json", config);
+    read_run_config_file(run + "/config.json", config);
     const ArchiveRecords archive = read_archive_folder(run);
     for (std::size_t row :
          select_elites(parse_elite_selection(select), archive, config.task_kind(), seed)) {

@@ -88,6 +88,7 @@ int run_compare(CompareCommandOptions& o) {
     settings.height = 360;
     settings.threads = o.compare.threads;
     settings.dart_collision = o.compare.collision;
+    settings.dart_floor = o.compare.floor;
     Progress progress("videos", static_cast<double>(o.videos) * settings.frames(), "frames");
     clips = render_side_by_side(model.get(), items, settings, (fs::path(dir) / "videos").string(),
                                 [&](int done, int) { progress.update(done); });
@@ -117,6 +118,10 @@ CommandAction add_compare_command(CLI::App& app) {
       ->check(CLI::Range(1e-5, 0.1));
   sub->add_option("--collision", o->compare.collision,
                   "DART collision detector: bullet (default), ode, fcl, dart")
+      ->capture_default_str();
+  sub->add_option("--floor", o->compare.floor,
+                  "DART's floor: box (default, the lab's: 0.1 m thick below the plane) or plane")
+      ->check(CLI::IsMember({"box", "plane"}))
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
       ->check(seed_check())

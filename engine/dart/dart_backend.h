@@ -25,6 +25,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "engine/episode_simulator.h"
@@ -35,9 +36,21 @@ namespace ruda {
 // hexapod (fit_hexapod.hpp); ode, fcl or dart on request (docs: engines)
 inline constexpr const char* kDefaultDartCollision = "bullet";
 
+// the floor a DART world stands the robot on, for the model's floor plane: "box", as the lab's
+// robot_dart (add_floor) and hexapod_dart: a box 10 m wide and 0.1 m thick whose top face is the
+// plane; or "plane", the plane itself (ruda's DART floor before the box; on it Bullet lets a
+// sliding box sink, docs/engines.md)
+inline constexpr const char* kDefaultDartFloor = "box";
+// "box" or "plane"; throws std::invalid_argument naming the choices otherwise
+inline void check_dart_floor(const std::string& name) {
+  if (name != "box" && name != "plane")
+    throw std::invalid_argument("unknown DART floor '" + name + "' (box or plane)");
+}
+
 struct DartOptions {
   double timestep = 0;                            // s; 0: the model's
   std::string collision = kDefaultDartCollision;  // bullet, ode, fcl or dart
+  std::string floor = kDefaultDartFloor;          // box or plane
 };
 
 // what DART made of a MuJoCo body and joint, for checks against the mjModel
@@ -66,6 +79,7 @@ class DartModel {
 
   virtual double timestep() const = 0;
   virtual std::string collision() const = 0;
+  virtual std::string floor() const = 0;
   virtual DartBodyFacts body(int mujoco_body) const = 0;     // bodies 1 .. nbody-1
   virtual DartJointFacts joint(int mujoco_joint) const = 0;  // hinge joints
 };

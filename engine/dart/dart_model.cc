@@ -28,6 +28,7 @@ class Model final : public DartModel {
   }
   double timestep() const override { return t_.world->getTimeStep(); }
   std::string collision() const override { return t_.collision; }
+  std::string floor() const override { return t_.floor; }
 
   DartBodyFacts body(int b) const override {
     DartBodyFacts f;

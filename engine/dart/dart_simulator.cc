@@ -54,6 +54,15 @@ class DartSimulator final : public EpisodeSimulator {
 
   void reset() override {
     const mjModel* m = t_.m;
+    {
+      // a fresh collision detector every episode, as the lab's fresh world every evaluation:
+      // Bullet keeps contact manifolds from step to step (box against the box floor), which
+      // would carry one episode's contacts into the next and make results depend on what the
+      // simulator ran before
+      std::lock_guard lock(g_world_mutex);
+      auto* solver = world_->getConstraintSolver();
+      solver->setCollisionDetector(solver->getCollisionDetector()->cloneWithoutCollisionObjects());
+    }
     robot_->resetVelocities();
     robot_->resetAccelerations();
     robot_->resetCommands();

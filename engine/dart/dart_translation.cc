@@ -164,11 +164,14 @@ void create_world(const mjModel* m, const DartOptions& o, const GeomSurvey& geom
   t.world->setGravity(Eigen::Vector3d(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]));
   t.world->setTimeStep(o.timestep > 0 ? o.timestep : m->opt.timestep);
   t.world->getConstraintSolver()->setCollisionDetector(
-      make_detector(o.collision, geoms.capsules, geoms.plane));
+      make_detector(o.collision, geoms.capsules, geoms.plane && o.floor == "plane"));
 }
 
-// the floor plane, a fixed skeleton of its own
-void add_floor(const mjModel* m, const GeomSurvey& geoms, Translation& t) {
+// the floor, a fixed skeleton of its own: the model's plane, or the lab's box below it (10 m
+// wide, 0.1 m thick, its top face on the plane: robot_dart's add_floor). Bullet keeps a sliding
+// box on a box floor (1.1 mm deep after 1 s) and lets it sink into a plane (75 mm, docs/engines.md)
+void add_floor(const mjModel* m, const GeomSurvey& geoms, const DartOptions& o, Translation& t) {
+  constexpr double kBoxWidth = 10.0, kBoxThickness = 0.1;
   const int floor = geoms.floor;
   SkeletonPtr ground = Skeleton::create("ground");
   BodyNode* body = ground
@@ -177,7 +180,16 @@ void add_floor(const mjModel* m, const GeomSurvey& geoms, Translation& t) {
                        .second;
   const Eigen::Isometry3d T = pose(m->geom_pos + 3 * floor, m->geom_quat + 4 * floor);
   const Eigen::Vector3d normal = T.linear().col(2);
-  auto shape = std::make_shared<dart::dynamics::PlaneShape>(normal, normal.dot(T.translation()));
+  std::shared_ptr<dart::dynamics::Shape> shape;
+  if (o.floor == "box") {
+    shape = std::make_shared<dart::dynamics::BoxShape>(
+        Eigen::Vector3d(kBoxWidth, kBoxWidth, kBoxThickness));
+    Eigen::Isometry3d below = T;
+    below.translation() -= normal * (kBoxThickness / 2);
+    body->getParentJoint()->setTransformFromParentBodyNode(below);
+  } else {
+    shape = std::make_shared<dart::dynamics::PlaneShape>(normal, normal.dot(T.translation()));
+  }
   auto* node =
       body->createShapeNodeWith<dart::dynamics::CollisionAspect, dart::dynamics::DynamicsAspect>(
           shape, "floor");
@@ -395,6 +407,8 @@ void add_actuators(const mjModel* m, Skeleton& robot, Translation& t) {
 void translate(const mjModel* m, const DartOptions& o, Translation& t) {
   t.m = m;
   t.collision = o.collision;
+  check_dart_floor(o.floor);
+  t.floor = o.floor;
   t.root_body = check_bodies_and_joints(m);
   check_actuators(m);
   const GeomSurvey geoms = survey_geoms(m);
@@ -402,7 +416,7 @@ void translate(const mjModel* m, const DartOptions& o, Translation& t) {
   // the world and the robot are made under the lock (g_world_mutex: ODE's global set-up)
   std::lock_guard lock(g_world_mutex);
   create_world(m, o, geoms, t);
-  if (geoms.floor >= 0) add_floor(m, geoms, t);
+  if (geoms.floor >= 0) add_floor(m, geoms, o, t);
   SkeletonPtr robot = build_robot(m, geoms.floor, t);
   t.world->addSkeleton(robot);
   mark_tibias(m, t);

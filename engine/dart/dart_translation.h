@@ -71,6 +71,7 @@ struct Translation {
   const mjModel* m = nullptr;
   WorldPtr world;  // the template, never stepped
   std::string collision;
+  std::string floor;    // box or plane (DartOptions)
   int root_joint = -1;  // MuJoCo's free joint, or -1 for a fixed base
   int root_body = -1;
   std::vector<HingeSlot> hinges;  // in DART dof order of the robot's hinges

@@ -79,7 +79,7 @@ LadderRung read_rung(const fs::path& grid) {
     run.require_run();
     run.require_finished();
     RunConfig config;
-    read_config_file(run.config().string(), config);
+    read_run_config_file(run.config().string(), config);
     const json summary = read_json_file(run.summary(), "summary file");
     const std::string where = run.summary().string();
     iterations.insert(static_cast<int>(number_at(summary, "iterations", where)));

@@ -170,7 +170,8 @@ std::string compare_summary(const CompareReport& r) {
   std::ostringstream s;
   s << "# MuJoCo vs DART\n\n"
     << r.controllers << " controllers (" << r.source << "), DART collision detector " << r.collision
-    << ", " << r.threads << " threads, MuJoCo " << mujoco_version() << ", DART 6.12\n";
+    << " on a " << r.floor << " floor, " << r.threads << " threads, MuJoCo " << mujoco_version()
+    << ", DART 6.12\n";
   for (const auto& t : r.timesteps) {
     const auto& c = t.stats;
     s << "\n## timestep " << format_number(t.timestep) << " s\n\n"
@@ -219,13 +220,10 @@ void write_compare_outputs(const std::string& dir, const CompareReport& r) {
     write_file_atomically((folder / name).string(), text);
   };
 
-  nlohmann::json j = {{"source", r.source},
-                      {"controllers", r.controllers},
-                      {"collision", r.collision},
-                      {"threads", r.threads},
-                      {"mujoco_version", mujoco_version()},
-                      {"dart_version", "6.12"},
-                      {"timesteps", nlohmann::json::array()}};
+  nlohmann::json j = {{"source", r.source},       {"controllers", r.controllers},
+                      {"collision", r.collision}, {"floor", r.floor},
+                      {"threads", r.threads},     {"mujoco_version", mujoco_version()},
+                      {"dart_version", "6.12"},   {"timesteps", nlohmann::json::array()}};
   std::string distributions =
       "timestep,engine,valid,mean_x,mean_y,std_x,std_y,mean_distance,mean_duty,airborne,"
       "max_joint_speed,max_joint_torque,cells_navigation,cells_forward,cells_halfroll\n";

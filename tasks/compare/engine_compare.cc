@@ -36,6 +36,7 @@ CompareReport compare_engines(const mjModel* m, const std::vector<Genome>& genom
   report.source = source;
   report.controllers = genomes.size();
   report.collision = o.collision;
+  report.floor = o.floor;
   report.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   const std::vector<double> timesteps =
       o.timesteps.empty() ? std::vector<double>{m->opt.timestep} : o.timesteps;
@@ -50,14 +51,14 @@ CompareReport compare_engines(const mjModel* m, const std::vector<Genome>& genom
     ModelPtr model(mj_copyModel(nullptr, m));
     model->opt.timestep = dt;
     BatchEvaluator mujoco(model.get(), report.threads);  // checks the timestep
-    DartEvaluator dart(model.get(), make_dart_model(model.get(), {dt, o.collision}),
-                       report.threads);
+    const DartOptions dart_options{dt, o.collision, o.floor};
+    DartEvaluator dart(model.get(), make_dart_model(model.get(), dart_options), report.threads);
     c.mujoco = timed(mujoco, genomes, &c.speed.mujoco_steps_per_s, &c.speed.mujoco_evals_per_s);
     advance();
     c.dart = timed(dart, genomes, &c.speed.dart_steps_per_s, &c.speed.dart_evals_per_s);
     advance();
     c.stats = compare_sets(c.mujoco, c.dart);
-    c.reference = run_reference_cases(m, dt, o.collision);
+    c.reference = run_reference_cases(m, dart_options);
     advance();
     report.timesteps.push_back(std::move(c));
   }

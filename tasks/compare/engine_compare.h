@@ -18,6 +18,7 @@ namespace ruda {
 struct CompareOptions {
   std::vector<double> timesteps;                  // empty: the model's
   std::string collision = kDefaultDartCollision;  // DART's collision detector
+  std::string floor = kDefaultDartFloor;          // DART's floor: box or plane
   int threads = 0;                                // both engines; 0: every core
 };
 
@@ -39,7 +40,7 @@ struct TimestepComparison {
 struct CompareReport {
   std::string source;  // where the controllers came from
   std::size_t controllers = 0;
-  std::string collision;
+  std::string collision, floor;
   int threads = 0;
   std::vector<TimestepComparison> timesteps;
 };

@@ -35,7 +35,8 @@ ModelPtr with_timestep(const mjModel* m, double dt) {
   return copy;
 }
 
-ReferenceCase free_fall(double dt, const std::string& collision) {
+ReferenceCase free_fall(const DartOptions& dart_options) {
+  const double dt = dart_options.timestep;
   ModelPtr m = load_model_from_string(R"(
     <mujoco><worldbody><body name="ball" pos="0 0 2"><freejoint/>
       <geom type="sphere" size="0.05" mass="0.3" contype="0" conaffinity="0"/>
@@ -45,7 +46,7 @@ ReferenceCase free_fall(double dt, const std::string& collision) {
   const double t = steps * dt, g = -m->opt.gravity[2];
   DataPtr d = make_data(m.get());
   for (int i = 0; i < steps; ++i) mj_step(m.get(), d.get());
-  auto sim = make_dart_model(m.get(), {dt, collision})->make_simulator();
+  auto sim = make_dart_model(m.get(), dart_options)->make_simulator();
   sim->prepare();
   for (int i = 0; i < steps; ++i) sim->step();
 
@@ -64,11 +65,12 @@ ReferenceCase free_fall(double dt, const std::string& collision) {
   return c;
 }
 
-ReferenceCase standing(const mjModel* hexapod, double dt, const std::string& collision) {
+ReferenceCase standing(const mjModel* hexapod, const DartOptions& dart_options) {
+  const double dt = dart_options.timestep;
   ModelPtr m = with_timestep(hexapod, dt);
   const std::vector<Genome> neutral = {Genome(kGenomeSize, 0.0)};
   BatchEvaluator mujoco(m.get(), 1);
-  DartEvaluator dart(m.get(), make_dart_model(m.get(), {dt, collision}), 1);
+  DartEvaluator dart(m.get(), make_dart_model(m.get(), dart_options), 1);
   const EvaluationResult a = mujoco.evaluate(neutral)[0], b = dart.evaluate(neutral)[0];
   ReferenceCase c = named_case("standing", "torso height after 3 s of neutral control", "m");
   c.expected = kNone;
@@ -87,7 +89,8 @@ double energy(const mjModel* m, mjData* d) {
   return d->energy[0] + d->energy[1];
 }
 
-ReferenceCase swinging_leg(double dt, const std::string& collision) {
+ReferenceCase swinging_leg(const DartOptions& dart_options) {
+  const double dt = dart_options.timestep;
   // the hexapod's femur and tibia (masses and inertias from models/hexapod.xml), released at 1 rad
   ModelPtr m = load_model_from_string(R"(
     <mujoco><option><flag energy="enable"/></option>
@@ -108,7 +111,7 @@ ReferenceCase swinging_leg(double dt, const std::string& collision) {
   const double e_mujoco = energy(m.get(), d.get());
 
   // DART's final state measured with MuJoCo's energy terms, so both use one definition
-  auto sim = make_dart_model(m.get(), {dt, collision})->make_simulator();
+  auto sim = make_dart_model(m.get(), dart_options)->make_simulator();
   sim->prepare();
   for (int i = 0; i < steps; ++i) sim->step();
   DataPtr e = make_data(m.get());
@@ -128,7 +131,8 @@ ReferenceCase swinging_leg(double dt, const std::string& collision) {
   return c;
 }
 
-ReferenceCase servo_in_the_air(const mjModel* hexapod, double dt, const std::string& collision) {
+ReferenceCase servo_in_the_air(const mjModel* hexapod, const DartOptions& dart_options) {
+  const double dt = dart_options.timestep;
   // the hexapod 2 m above the floor: no contact, so what differs is the servo alone. every joint
   // swings between +-6 dt rad, flipping every 0.1 s, by the servo law at every step: commands
   // stay below the velocity limit (at the limit DART 6.12 swaps the servo for its velocity-limit
@@ -139,7 +143,7 @@ ReferenceCase servo_in_the_air(const mjModel* hexapod, double dt, const std::str
   DataPtr d = make_data(m.get());
   mj_resetData(m.get(), d.get());
   ServoWorkspace workspace;
-  auto sim = make_dart_model(m.get(), {dt, collision})->make_simulator();
+  auto sim = make_dart_model(m.get(), dart_options)->make_simulator();
   sim->reset();
   sim->prepare();
   const int steps = static_cast<int>(std::lround(0.4 / dt));
@@ -200,14 +204,15 @@ double walk_tripod(EpisodeSimulator& sim, const EpisodePlan& plan) {
   return sim.qpos()[plan.layout.root_qpos];
 }
 
-ReferenceCase tripod_gait(const mjModel* hexapod, double dt, const std::string& collision) {
+ReferenceCase tripod_gait(const mjModel* hexapod, const DartOptions& dart_options) {
+  const double dt = dart_options.timestep;
   // a gait, where random controllers slide and tumble (docs/engines.md "Where the engines
   // agree"): its feet land and push off, and there the two contact models should agree
   ModelPtr m = with_timestep(hexapod, dt);
   const EpisodePlan plan = make_episode_plan(m.get());
   DataPtr d = make_data(m.get());
   MujocoSimulator mujoco(m.get(), plan, d.get());
-  auto dart = make_dart_model(m.get(), {dt, collision})->make_simulator();
+  auto dart = make_dart_model(m.get(), dart_options)->make_simulator();
   ReferenceCase c = named_case("tripod gait", "torso x after 3 s of a 1 Hz tripod gait", "m");
   c.expected = kNone;
   c.mujoco = walk_tripod(mujoco, plan);
@@ -221,11 +226,9 @@ ReferenceCase tripod_gait(const mjModel* hexapod, double dt, const std::string& 
 
 }  // namespace
 
-std::vector<ReferenceCase> run_reference_cases(const mjModel* hexapod, double timestep,
-                                               const std::string& collision) {
-  return {free_fall(timestep, collision), standing(hexapod, timestep, collision),
-          swinging_leg(timestep, collision), servo_in_the_air(hexapod, timestep, collision),
-          tripod_gait(hexapod, timestep, collision)};
+std::vector<ReferenceCase> run_reference_cases(const mjModel* hexapod, const DartOptions& dart) {
+  return {free_fall(dart), standing(hexapod, dart), swinging_leg(dart),
+          servo_in_the_air(hexapod, dart), tripod_gait(hexapod, dart)};
 }
 
 nlohmann::json to_json(const ReferenceCase& c) {

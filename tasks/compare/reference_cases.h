@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/dart/dart_backend.h"
+
 namespace ruda {
 
 struct ReferenceCase {
@@ -27,10 +29,10 @@ struct ReferenceCase {
   std::string note;
 };
 
-// every case at the given timestep, with the DART collision detector named; hexapod is the
-// project's model (for the standing case). throws when the DART backend is missing
-std::vector<ReferenceCase> run_reference_cases(const mjModel* hexapod, double timestep,
-                                               const std::string& collision);
+// every case at dart.timestep (which must be set), on DART with dart's collision detector and
+// floor; hexapod is the project's model (for the hexapod's cases). throws when the DART backend
+// is missing
+std::vector<ReferenceCase> run_reference_cases(const mjModel* hexapod, const DartOptions& dart);
 
 nlohmann::json to_json(const ReferenceCase& c);
 

@@ -32,6 +32,7 @@ struct RenderSettings {
   int threads = 0;                // replay threads; 0: every core
   std::string engine = "mujoco";  // the engine the replays run on: mujoco or dart (a run's own)
   std::string dart_collision = kDefaultDartCollision;
+  std::string dart_floor = kDefaultDartFloor;
 
   // throws std::invalid_argument naming the option that is out of range
   void validate() const;

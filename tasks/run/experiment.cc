@@ -151,7 +151,8 @@ std::unique_ptr<Evaluator> make_run_evaluator(const RunConfig& c, const mjModel*
         "engine 'dart' runs on one process's threads (MPI workers simulate with MuJoCo): start it "
         "without mpirun");
   }
-  return std::make_unique<DartEvaluator>(m, make_dart_model(m, {0, c.dart_collision}), c.threads);
+  return std::make_unique<DartEvaluator>(m, make_dart_model(m, {0, c.dart_collision, c.dart_floor}),
+                                         c.threads);
 }
 
 }  // namespace
@@ -198,6 +199,7 @@ void Experiment::resume() {
   CheckpointData d = decode_checkpoint(read_file(ckpt.string()), ckpt.string());
   // every parameter but the thread count, which never changes results, must agree
   nlohmann::json saved = nlohmann::json::parse(d.config_json), current = config_.to_json();
+  complete_earlier_run_config(saved);
   saved.erase("threads");
   current.erase("threads");
   if (saved != current) {

@@ -125,6 +125,7 @@ const std::vector<Field>& fields() {
       text("engine", &RunConfig::engine, [](const std::string& s) { check_engine_name(s); }),
       text("dart_collision", &RunConfig::dart_collision,
            [](const std::string& s) { check_dart_collision(s); }),
+      text("dart_floor", &RunConfig::dart_floor, [](const std::string& s) { check_dart_floor(s); }),
       integer("robot_revision", &RunConfig::robot_revision, kRobotRevision, kRobotRevision),
       integer("batch_size", &RunConfig::batch_size, 1, 1'000'000),
       integer("initial_batches", &RunConfig::initial_batches, 1, 1000),
@@ -251,6 +252,18 @@ VariantConfig RunConfig::variant_config() const {
 
 void read_config_file(const std::string& path, RunConfig& config) {
   parse_config_text(read_file(path, "config file", kMaxTextFileBytes), path, config);
+}
+
+void complete_earlier_run_config(json& j) {
+  if (!j.is_object() || j.contains("dart_floor")) return;
+  const bool dart = j.contains("engine") && j["engine"] == "dart";
+  j["dart_floor"] = dart ? "plane" : kDefaultDartFloor;
+}
+
+void read_run_config_file(const std::string& path, RunConfig& config) {
+  json j = parse_json_unique_keys(read_file(path, "config file", kMaxTextFileBytes), path);
+  complete_earlier_run_config(j);
+  config.apply_json(j, path);
 }
 
 int config_file_robot_revision(const std::string& path) {

@@ -37,6 +37,9 @@ struct RunConfig {
   // slower, local threads only) with its collision detector (ode, bullet, fcl or dart)
   std::string engine = "mujoco";
   std::string dart_collision = kDefaultDartCollision;
+  // DART's floor: "box", the lab's, or "plane" (engine/dart/dart_backend.h); a DART run folder
+  // written before the key ran on the plane, and keeps it (complete_earlier_run_config)
+  std::string dart_floor = kDefaultDartFloor;
   // the engine's robot revision (engine/hexapod.h): recorded, never chosen
   int robot_revision = kRobotRevision;
 
@@ -99,6 +102,13 @@ struct RunConfig {
 
 // reads a JSON config file onto `config`; throws std::invalid_argument or std::runtime_error
 void read_config_file(const std::string& path, RunConfig& config);
+
+// a run's resolved config (its folder's config.json, its checkpoint's) written before a key
+// existed, given the value that run had: dart_floor "plane" on DART (the default otherwise, which
+// a MuJoCo run never reads); anything else is left to apply_json
+void complete_earlier_run_config(nlohmann::json& j);
+// read_config_file for a run folder's config.json, completed as above
+void read_run_config_file(const std::string& path, RunConfig& config);
 
 // the robot revision a run's config.json records: 1 when it has none (written before the key);
 // throws as read_config_file when the file cannot be read or parsed

@@ -102,7 +102,7 @@ bool RunFolder::read_resumed_config(RunConfig& config) const {
                                                     dir + ")"
                                               : ")"));
   }
-  read_config_file(this->config().string(), config);
+  read_run_config_file(this->config().string(), config);
   if (access(dir.c_str(), W_OK) != 0) throw std::runtime_error(dir + " is not writable");
   // what a kill in the middle of a write left behind (a checkpoint's is ~20 MB), in the archive,
   // videos/ and anywhere else below the run

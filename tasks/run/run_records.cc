@@ -78,7 +78,7 @@ RunRecord read_run_record(const std::string& dir) {
   r.dir = dir;
   const RunFolder folder(dir);
   folder.require_run();
-  read_config_file(folder.config().string(), r.config);
+  read_run_config_file(folder.config().string(), r.config);
   folder.require_finished();
   read_summary(folder.summary(), r);
   read_progress(folder.progress(), r);

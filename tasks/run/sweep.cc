@@ -90,7 +90,7 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
           }
           if (!o.engine.empty()) {
             RunConfig c;
-            read_config_file(run.config().string(), c);
+            read_run_config_file(run.config().string(), c);
             if (c.engine != o.engine) {
               throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
                                           ": give the sweep another --out");

@@ -2,7 +2,8 @@
 # Every variant's QD loop on the DART backend: `ruda run --engine dart` finishes, config.json and
 # summary.json name the engine, and one seed gives the same archive on 1 and 2 threads. With
 # rendering built (RENDER = ON): `ruda render` replays a DART run's elites on DART, bit for bit,
-# and `ruda compare --video 2` writes two side-by-side clips. dart_run_test.sh RUDA [RENDER]
+# and `ruda compare --video 2` writes two side-by-side clips; a DART folder written before DART's
+# floor was a key replays on the plane it ran on. dart_run_test.sh RUDA [RENDER]
 set -euo pipefail
 ruda=$1
 render=${2:-OFF}
@@ -48,6 +49,23 @@ if [ "$render" = ON ] || [ "$render" = TRUE ] || [ "$render" = 1 ]; then
   fi
   grep -q "the replay on mujoco does not reproduce the stored result" "$work/wrong.log" ||
     { cat "$work/wrong.log"; exit 1; }
+  # a DART run folder written before "dart_floor" ran on the plane: it replays there, and the
+  # same folder read as the lab's box floor does not
+  sed 's/}$/, "dart_floor": "plane"}/' "$work/small.json" > "$work/plane.json"
+  "$ruda" run --engine dart --task forward --variant mes --seed 5 --iterations 2 --threads 2 \
+    --config "$work/plane.json" --out "$work/plane" > /dev/null 2>&1
+  cp -r "$work/plane" "$work/earlier"
+  sed -i '/"dart_floor"/d' "$work/earlier/config.json"
+  "$ruda" render --run "$work/earlier" --select top:1 --seconds 0.5 --fps 10 --width 320 \
+    --height 240 --out "$work/earlier-videos" > "$work/earlier.log" 2>&1 ||
+    { echo "an earlier DART run did not replay on its plane"; cat "$work/earlier.log"; exit 1; }
+  cp -r "$work/plane" "$work/on-box"
+  sed -i 's/"dart_floor": "plane"/"dart_floor": "box"/' "$work/on-box/config.json"
+  if "$ruda" render --run "$work/on-box" --select top:1 --seconds 0.5 --out "$work/on-box-videos" \
+      > "$work/on-box.log" 2>&1; then
+    echo "a run made on the plane replayed on the box floor matched its stored pose"; exit 1
+  fi
+  grep -q "does not reproduce the stored result" "$work/on-box.log" || { cat "$work/on-box.log"; exit 1; }
   # MuJoCo left, DART right, one clip per controller
   "$ruda" compare --random 3 --video 2 --threads 2 --out "$work/compare" > "$work/compare.log" 2>&1 ||
     { cat "$work/compare.log"; exit 1; }

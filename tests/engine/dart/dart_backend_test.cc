@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "engine/batch_evaluator.h"
 #include "engine/controller.h"
@@ -166,6 +168,39 @@ TEST(DartBackendTest, TheDefaultCollisionDetectorIsBulletAsTheLabsAurora) {
   EXPECT_EQ(make_dart_model(hexapod_model(), {})->collision(), "bullet");
 }
 
+// the lowest torso height, above its resting 0.05 m, of a 10 cm box sliding for 1 s under gravity
+// tilted to (4, 0, -9.81) m/s^2 (friction 0.2: it slides from the start) on DART's floor
+double lowest_sliding_box(const std::string& floor) {
+  ModelPtr m = load_model_from_string(R"(
+    <mujoco><option timestep="0.005" gravity="4 0 -9.81"/><worldbody>
+      <geom name="ground" type="plane" size="5 5 0.1" friction="0.2 0.005 0.0001"/>
+      <body name="box" pos="0 0 0.05"><freejoint/>
+        <geom type="box" size="0.05 0.05 0.05" mass="1" friction="0.2 0.005 0.0001"/></body>
+    </worldbody></mujoco>)");
+  const auto model = make_dart_model(m.get(), {0, "bullet", floor});
+  EXPECT_EQ(model->floor(), floor);
+  auto sim = model->make_simulator();
+  sim->prepare();
+  double lowest = 1;
+  for (int i = 0; i < 200; ++i) {
+    sim->step();
+    lowest = std::min(lowest, sim->qpos()[2] - 0.05);
+  }
+  EXPECT_GT(sim->qvel()[0], 1.9);  // sliding: (4 - 0.2 g) t = 2.04 m/s after 1 s
+  return lowest;
+}
+
+// the lab's floor (robot_dart's add_floor): a box 0.1 m thick, its top face on the model's
+// plane; Bullet keeps a sliding box on it, where it lets one sink into a plane
+TEST(DartBackendTest, TheFloorIsTheLabsBoxOnWhichASlidingBoxStays) {
+  EXPECT_EQ(DartOptions{}.floor, "box");
+  EXPECT_EQ(make_dart_model(hexapod_model(), {})->floor(), "box");
+  EXPECT_GT(lowest_sliding_box("box"), -0.002);
+  EXPECT_LT(lowest_sliding_box("plane"), -0.02);
+  EXPECT_EQ(error_of(hexapod_model(), {0, "bullet", "carpet"}),
+            "unknown DART floor 'carpet' (box or plane)");
+}
+
 TEST(DartBackendTest, EpisodesAreDeterministicWhateverTheThreadCount) {
   const mjModel* m = hexapod_model();
   const auto model = make_dart_model(m, {});
@@ -201,8 +236,12 @@ TEST(DartBackendTest, WhatCannotBeTranslatedIsAnErrorNamingIt) {
     </worldbody><contact><pair geom1="ground" geom2="a"/></contact></mujoco>)");
   EXPECT_NE(error_of(extra_pair.get()).find("explicit contact pairs beside the dynamic ones"),
             std::string::npos);
-  EXPECT_NE(error_of(hexapod_model(), {0, "fcl"}).find("does not support this model's capsules"),
-            std::string::npos);
+  // FCL and DART's own detector cannot take a plane; the lab's box floor they can
+  EXPECT_NE(
+      error_of(hexapod_model(), {0, "fcl", "plane"}).find("or floor plane (use ode or bullet)"),
+      std::string::npos);
+  EXPECT_EQ(error_of(hexapod_model(), {0, "fcl"}), "");
+  EXPECT_EQ(error_of(hexapod_model(), {0, "dart"}), "");
   EXPECT_NE(error_of(hexapod_model(), {0, "havok"}).find("unknown collision detector 'havok'"),
             std::string::npos);
 }

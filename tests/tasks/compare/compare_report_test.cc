@@ -62,6 +62,7 @@ CompareReport report() {
   r.source = "3 random controllers (seed 4)";
   r.controllers = 3;
   r.collision = "ode";
+  r.floor = "plane";
   r.threads = 2;
   r.timesteps = {timestep(0.002, 30000, 7500), timestep(0.001, 24000, 4000)};
   return r;
@@ -173,6 +174,7 @@ TEST(CompareReportTest, TheJsonHoldsTheOptionsTheSpeedAndTheReferenceCases) {
   EXPECT_EQ(j["source"], r.source);
   EXPECT_EQ(j["controllers"], 3);
   EXPECT_EQ(j["collision"], "ode");
+  EXPECT_EQ(j["floor"], "plane");
   EXPECT_EQ(j["threads"], 2);
   ASSERT_EQ(j["timesteps"].size(), 2u);
   const auto& t = j["timesteps"][1];
@@ -196,8 +198,10 @@ TEST(CompareReportTest, TheMarkdownIsTheSummary) {
   write_compare_outputs(dir.string(), r);
   const std::string md = read_all(dir / "compare.md");
   EXPECT_EQ(md, compare_summary(r));
-  EXPECT_NE(md.find("3 controllers (3 random controllers (seed 4)), DART collision detector ode"),
-            std::string::npos);
+  EXPECT_NE(
+      md.find("3 controllers (3 random controllers (seed 4)), DART collision detector ode on a "
+              "plane floor"),
+      std::string::npos);
   EXPECT_NE(md.find("## timestep 0.002 s"), std::string::npos);
   EXPECT_NE(md.find("## timestep 0.001 s"), std::string::npos);
   EXPECT_NE(md.find("- valid: MuJoCo 3, DART 3 of 3"), std::string::npos);

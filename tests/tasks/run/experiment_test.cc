@@ -341,9 +341,17 @@ TEST(ExperimentTest, ADamagedCheckpointIsRefusedAndAnInterruptedWriteLeavesTheLa
               ckpt.string() + " belongs to another configuration (seed: " + std::to_string(c.seed) +
                   " in the checkpoint, 99 now)");
   }
-  // and so is one an earlier build wrote for the earlier robot (no robot_revision)
+  // one written before DART's floor was a key resumes: a MuJoCo run never reads it
   CheckpointData old = decode_checkpoint(good, ckpt.string());
   nlohmann::json config = nlohmann::json::parse(old.config_json);
+  config.erase("dart_floor");
+  old.config_json = config.dump();
+  write_file_atomically(ckpt.string(), encode_checkpoint(old));
+  {
+    Experiment e(c, dir);
+    EXPECT_EQ(testing::error_message([&] { e.resume(); }), "");
+  }
+  // and one an earlier build wrote for the earlier robot (no robot_revision) is refused
   config.erase("robot_revision");
   old.config_json = config.dump();
   write_file_atomically(ckpt.string(), encode_checkpoint(old));

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "tests/engine/util/test_files.h"
 
 namespace ruda {
@@ -127,6 +130,32 @@ TEST(RunConfigTest, EngineIsMujocoOrDart) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("re-simulates with MuJoCo"), std::string::npos);
   }
+}
+
+// DART's floor is the lab's box; a DART run folder written before the key ran on the plane and
+// reads back on it, while a config file a user writes (and a MuJoCo run) takes the default
+TEST(RunConfigTest, DartFloorIsTheLabsBoxAndAnEarlierDartRunKeepsItsPlane) {
+  EXPECT_EQ(RunConfig{}.dart_floor, "box");
+  EXPECT_EQ(error_of(R"({"dart_floor": "carpet"})"),
+            "c.json: 'dart_floor': unknown DART floor 'carpet' (box or plane)");
+  nlohmann::json dart = {{"engine", "dart"}}, mujoco = {{"engine", "mujoco"}},
+                 bare = nlohmann::json::object();
+  nlohmann::json kept = {{"engine", "dart"}, {"dart_floor", "box"}};
+  for (auto* j : {&dart, &mujoco, &bare, &kept}) complete_earlier_run_config(*j);
+  EXPECT_EQ(dart["dart_floor"], "plane");
+  EXPECT_EQ(mujoco["dart_floor"], "box");
+  EXPECT_EQ(bare["dart_floor"], "box");
+  EXPECT_EQ(kept["dart_floor"], "box");
+
+  const auto dir = testing::fresh_folder("dart-floor");
+  const std::string path = (dir / "config.json").string();
+  std::ofstream(path) << R"({"engine": "dart", "robot_revision": 2})";
+  RunConfig folder, user;
+  read_run_config_file(path, folder);
+  read_config_file(path, user);
+  EXPECT_EQ(folder.dart_floor, "plane");
+  EXPECT_EQ(user.dart_floor, "box");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RunConfigTest, JsonRoundTripsEveryField) {
