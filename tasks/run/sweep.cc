@@ -35,10 +35,8 @@ void refuse_repeats(const std::vector<T>& values, const char* what) {
 SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
   for (const auto& t : o.tasks) parse_task(t);
   for (const auto& v : o.variants) parse_variant(v);
-  if (!o.config.empty()) {
-    RunConfig c;
-    read_config_file(o.config, c);
-  }
+  RunConfig base;  // what a new run of the sweep starts from, before its own options
+  if (!o.config.empty()) read_config_file(o.config, base);
   if (!o.engine.empty()) check_engine_name(o.engine);
   if (o.iterations < 1 || o.jobs < 1) {
     throw std::invalid_argument("--iterations and --jobs must be at least 1");
@@ -79,8 +77,8 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
                                       "the sweep will not replace it; move it or give the sweep "
                                       "another --out");
         }
-        // a run kept or resumed must be of this robot revision (a grid is one robot's) and on
-        // the engine asked for (a grid is one engine's)
+        // a run kept or resumed must be of this robot revision (a grid is one robot's), on
+        // the engine asked for (a grid is one engine's) and, on DART, on the floor new runs get
         if (state == RunState::kFinished || state == RunState::kUnfinished) {
           const int revision = config_file_robot_revision(run.config().string());
           if (revision != kRobotRevision) {
@@ -88,13 +86,16 @@ SweepPlan plan_sweep(const SweepOptions& o, const std::string& ruda) {
                 dir + " was run on robot revision " + std::to_string(revision) + ", not " +
                 std::to_string(kRobotRevision) + " (CHANGELOG.md): give the sweep another --out");
           }
-          if (!o.engine.empty()) {
-            RunConfig c;
-            read_run_config_file(run.config().string(), c);
-            if (c.engine != o.engine) {
-              throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
-                                          ": give the sweep another --out");
-            }
+          RunConfig c;
+          read_run_config_file(run.config().string(), c);
+          if (!o.engine.empty() && c.engine != o.engine) {
+            throw std::invalid_argument(dir + " was run on " + c.engine + ", not " + o.engine +
+                                        ": give the sweep another --out");
+          }
+          if (c.on_dart() && c.dart_floor != base.dart_floor) {
+            throw std::invalid_argument(dir + " was run on DART's " + c.dart_floor +
+                                        " floor, not " + base.dart_floor +
+                                        " (CHANGELOG.md): give the sweep another --out");
           }
         }
         runs.push_back({t, v, name, dir, seed, state});

@@ -129,6 +129,24 @@ TEST(SweepTest, AnEngineIsPassedToNewRunsAndARunOnAnotherIsRefused) {
     EXPECT_NE(std::string(e.what()).find("was run on mujoco, not dart"), std::string::npos)
         << e.what();
   }
+  // a finished DART run made before DART's floor was a key stood on the plane: a grid on the
+  // lab's box floor cannot keep it, one whose configuration asks for the plane can
+  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json")
+      << R"({"engine": "dart", "robot_revision": 2})";
+  try {
+    plan_sweep(o, kRuda);
+    ADD_FAILURE() << "a run on the plane was kept in a sweep on the box floor";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("was run on DART's plane floor, not box"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(out / "plane.json") << R"({"dart_floor": "plane"})";
+  o.config = (out / "plane.json").string();
+  EXPECT_TRUE(plan_sweep(o, kRuda).jobs.empty());
+  o.config.clear();
+  std::ofstream(fs::path(plan.run_dirs[0]) / "config.json")
+      << R"({"engine": "mujoco", "robot_revision": 2})";
   o.engine = "mujoco";
   EXPECT_TRUE(plan_sweep(o, kRuda).jobs.empty());
   // a run an earlier build finished (its config has no robot_revision): another robot's
