@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 
 #include "engine/controller.h"
 #include "engine/evaluation.h"
@@ -87,8 +89,7 @@ int run_compare(CompareCommandOptions& o) {
     settings.width = 960;
     settings.height = 360;
     settings.threads = o.compare.threads;
-    settings.dart_collision = o.compare.collision;
-    settings.dart_floor = o.compare.floor;
+    settings.dart = {0, o.compare.collision, o.compare.floor};
     Progress progress("videos", static_cast<double>(o.videos) * settings.frames(), "frames");
     clips = render_side_by_side(model.get(), items, settings, (fs::path(dir) / "videos").string(),
                                 [&](int done, int) { progress.update(done); });
@@ -121,7 +122,16 @@ CommandAction add_compare_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--floor", o->compare.floor,
                   "DART's floor: box (default, the lab's: 0.1 m thick below the plane) or plane")
-      ->check(CLI::IsMember({"box", "plane"}))
+      ->check(CLI::Validator(
+          [](std::string& floor) -> std::string {
+            try {
+              check_dart_floor(floor);
+            } catch (const std::invalid_argument& e) {
+              return e.what();
+            }
+            return "";
+          },
+          "box|plane"))
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
       ->check(seed_check())

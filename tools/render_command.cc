@@ -47,8 +47,7 @@ int run_render(RenderOptions& o) {
                                   config.engine + " and replays there");
     }
     o.settings.engine = config.engine;
-    o.settings.dart_collision = config.dart_collision;
-    o.settings.dart_floor = config.dart_floor;
+    o.settings.dart = config.dart_options();
     if (o.out.empty()) o.out = (std::filesystem::path(o.run) / "videos").string();
   } else {
     items = render_items_from_genomes(o.genome_file, read_genome_file(o.genome_file));

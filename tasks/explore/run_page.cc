@@ -181,8 +181,7 @@ RunPageReport write_run_page(const std::string& run_dir, const std::string& out_
     const std::vector<RenderItem> items = render_items_from_run(run_dir, selection, 0, &config);
     RenderSettings settings = o.render;
     settings.engine = config.engine;
-    settings.dart_collision = config.dart_collision;
-    settings.dart_floor = config.dart_floor;
+    settings.dart = config.dart_options();
     const RenderOutputs planned = plan_render_outputs((out / "videos").string(), items, false,
                                                       /*overwrite=*/true);
     ModelPtr model = load_model(config.model);

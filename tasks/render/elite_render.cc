@@ -111,7 +111,7 @@ std::vector<Replay> replay_render_items(const mjModel* m, const std::vector<Rend
   std::vector<Replay> replays(n);
   if (s.engine == "dart") {
     // DART's set-up is not thread-safe: every simulator is built before the parallel section
-    const auto model = make_dart_model(m, {0, s.dart_collision, s.dart_floor});
+    const auto model = make_dart_model(m, s.dart);
     std::vector<std::unique_ptr<EpisodeSimulator>> sims;
     for (int t = 0; t < threads; ++t) sims.push_back(model->make_simulator());
 #pragma omp parallel for num_threads(threads) schedule(dynamic)

@@ -31,8 +31,7 @@ struct RenderSettings {
   bool montage = false;           // one video with every behaviour in turn
   int threads = 0;                // replay threads; 0: every core
   std::string engine = "mujoco";  // the engine the replays run on: mujoco or dart (a run's own)
-  std::string dart_collision = kDefaultDartCollision;
-  std::string dart_floor = kDefaultDartFloor;
+  DartOptions dart;               // on DART: the detector and floor (the timestep is the model's)
 
   // throws std::invalid_argument naming the option that is out of range
   void validate() const;

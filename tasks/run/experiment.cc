@@ -151,8 +151,7 @@ std::unique_ptr<Evaluator> make_run_evaluator(const RunConfig& c, const mjModel*
         "engine 'dart' runs on one process's threads (MPI workers simulate with MuJoCo): start it "
         "without mpirun");
   }
-  return std::make_unique<DartEvaluator>(m, make_dart_model(m, {0, c.dart_collision, c.dart_floor}),
-                                         c.threads);
+  return std::make_unique<DartEvaluator>(m, make_dart_model(m, c.dart_options()), c.threads);
 }
 
 }  // namespace

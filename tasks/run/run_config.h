@@ -95,6 +95,8 @@ struct RunConfig {
   TaskKind task_kind() const { return parse_task(task); }
   Variant variant_kind() const { return parse_variant(variant); }
   bool on_dart() const { return engine == "dart"; }
+  // the DART world's options: this run's detector and floor at the model's timestep
+  DartOptions dart_options() const { return {0, dart_collision, dart_floor}; }
   std::size_t resolved_target() const;
   // the QD core's settings of this run: the variant, its loop and its parts (qd/variants.h)
   VariantConfig variant_config() const;
