@@ -23,6 +23,7 @@ add_executable(engine_tests
   engine/util/child_process_test.cc
   engine/util/enum_names_test.cc
   engine/util/file_read_test.cc
+  engine/util/kolmogorov_smirnov_test.cc
   engine/util/number_format_test.cc
   engine/util/output_folder_test.cc
   engine/util/quantiles_test.cc

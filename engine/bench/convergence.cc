@@ -10,6 +10,7 @@
 #include "engine/orientation.h"
 #include "engine/random_genomes.h"
 #include "engine/util/elapsed.h"
+#include "engine/util/kolmogorov_smirnov.h"
 #include "engine/util/quantiles.h"
 
 namespace ruda {
@@ -81,21 +82,6 @@ ConvergenceRow compare(double dt, const TimedResults& run, const TimedResults& r
 }
 
 }  // namespace
-
-double ks_statistic(std::vector<double> a, std::vector<double> b) {
-  if (a.empty() || b.empty()) return 0;
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  size_t i = 0, j = 0;
-  double gap = 0;
-  while (i < a.size() && j < b.size()) {
-    double x = std::min(a[i], b[j]);
-    while (i < a.size() && a[i] <= x) ++i;
-    while (j < b.size() && b[j] <= x) ++j;
-    gap = std::max(gap, std::abs(double(i) / a.size() - double(j) / b.size()));
-  }
-  return gap;
-}
 
 ConvergenceStudy run_convergence_study(const mjModel* m, const std::vector<double>& timesteps,
                                        double reference_dt, int controllers, std::uint64_t seed,

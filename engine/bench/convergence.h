@@ -60,7 +60,4 @@ ConvergenceStudy run_convergence_study(const mjModel* m, const std::vector<doubl
                                        int threads,
                                        const std::function<void(double)>& progress = {});
 
-// the two-sample Kolmogorov-Smirnov statistic: the largest gap between the empirical CDFs
-double ks_statistic(std::vector<double> a, std::vector<double> b);
-
 }  // namespace ruda

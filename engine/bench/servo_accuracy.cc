@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/bench/convergence.h"
 #include "engine/episode.h"
 #include "engine/float_mode.h"
 #include "engine/mujoco_model.h"
 #include "engine/mujoco_simulator.h"
 #include "engine/util/elapsed.h"
+#include "engine/util/kolmogorov_smirnov.h"
 #include "engine/util/quantiles.h"
 
 namespace ruda {

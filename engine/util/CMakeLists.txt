@@ -1,12 +1,14 @@
 # the utilities every room shares, one home each: whole-file reads, CSV tables by column name,
-# atomic writes and their temporaries, output folders, quantiles, child processes, number
-# formatting, progress lines, the build's description. the C++ standard library and POSIX only
+# atomic writes and their temporaries, output folders, quantiles, the Kolmogorov-Smirnov test,
+# child processes, number formatting, progress lines, the build's description. the C++ standard
+# library and POSIX only
 add_library(ruda_util STATIC
   atomic_file.cc
   csv_table.cc
   build_info.cc
   child_process.cc
   file_read.cc
+  kolmogorov_smirnov.cc
   number_format.cc
   output_folder.cc
   progress.cc

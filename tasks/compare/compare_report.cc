@@ -85,6 +85,11 @@ std::string reference_rows(const TimestepComparison& t) {
   return rows;
 }
 
+// "0.18 (p 0.003)": a KS statistic and its p-value, to two significant digits
+std::string ks_with_p(double statistic, double p) {
+  return format_number(statistic, 3) + " (p " + format_number(p, 2) + ")";
+}
+
 // distributions.csv's rows of one timestep: an engine each
 std::string distribution_rows(const TimestepComparison& t) {
   std::string rows;
@@ -185,12 +190,17 @@ std::string compare_summary(const CompareReport& r) {
       << " %, forward " << format_number(100 * c.same_cell_fraction[1], 3) << " %, halfroll "
       << format_number(100 * c.same_cell_fraction[2], 3) << " %\n"
       << "- over the set: mean distance travelled MuJoCo " << format_number(c.a.mean_distance, 3)
-      << " m, DART " << format_number(c.b.mean_distance, 3) << " m; mean duty factor "
-      << format_number(c.a.mean_duty, 3) << " vs " << format_number(c.b.mean_duty, 3)
-      << "; KS statistic final x " << format_number(c.overlap.ks_final_x, 3) << ", y "
-      << format_number(c.overlap.ks_final_y, 3) << ", duty " << format_number(c.overlap.ks_duty, 3)
-      << "; airborne share of steps " << format_number(c.a.airborne, 3) << " vs "
-      << format_number(c.b.airborne, 3) << "\n"
+      << " m, DART " << format_number(c.b.mean_distance, 3) << " m (MuJoCo/DART "
+      << format_number(c.distance.ratio, 3) << ", 95 % CI " << format_number(c.distance.lo, 3)
+      << "-" << format_number(c.distance.hi, 3) << " over " << c.distance.controllers
+      << " controllers valid on both); mean duty factor " << format_number(c.a.mean_duty, 3)
+      << " vs " << format_number(c.b.mean_duty, 3) << "; airborne share of steps "
+      << format_number(c.a.airborne, 3) << " vs " << format_number(c.b.airborne, 3) << "\n"
+      << "- Kolmogorov-Smirnov statistic (p-value): final x "
+      << ks_with_p(c.overlap.ks_final_x, c.overlap.ks_final_x_p) << ", y "
+      << ks_with_p(c.overlap.ks_final_y, c.overlap.ks_final_y_p) << ", duty factor "
+      << ks_with_p(c.overlap.ks_duty, c.overlap.ks_duty_p) << "; 5 % critical value "
+      << format_number(c.overlap.ks_critical, 3) << "\n"
       << "- servos: largest joint speed MuJoCo " << format_number(c.a.max_joint_speed, 3)
       << " rad/s, DART " << format_number(c.b.max_joint_speed, 3)
       << " rad/s; largest actuator force MuJoCo " << format_number(c.a.max_joint_torque, 3)

@@ -6,9 +6,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "engine/bench/convergence.h"
 #include "engine/bench/throughput.h"
 #include "engine/orientation.h"
+#include "engine/util/kolmogorov_smirnov.h"
 #include "engine/util/quantiles.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hand_coded_grids.h"
@@ -23,6 +23,10 @@ constexpr int kHalfRollBins = 50;  // per side of the (yaw, roll) grid over [-pi
 long bin(double x, double lo, double hi, int n) {
   if (!(x >= lo && x <= hi)) return -1;
   return std::min<long>(n - 1, static_cast<long>((x - lo) / (hi - lo) * n));
+}
+
+double distance_from_start(const EvaluationResult& r) {
+  return std::hypot(r.final_pose_initial.x, r.final_pose_initial.y);
 }
 
 double mean_duty(const EvaluationResult& r) {
@@ -43,7 +47,7 @@ Distribution distribution_of(const std::vector<EvaluationResult>& results) {
     sy += y;
     sxx += x * x;
     syy += y * y;
-    d.mean_distance += std::hypot(r.final_pose_initial.x, r.final_pose_initial.y);
+    d.mean_distance += distance_from_start(r);
     d.mean_duty += mean_duty(r);
     d.airborne += r.airborne;
     d.max_joint_speed = std::max(d.max_joint_speed, r.max_joint_speed);
@@ -120,21 +124,48 @@ ControllerComparison compare_controller(const EvaluationResult& a, const Evaluat
   return c;
 }
 
+DistanceRatio distance_ratio(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("distance ratio of unpaired sets");
+  DistanceRatio r;
+  r.controllers = static_cast<int>(a.size());
+  if (a.empty()) return r;
+  const double n = a.size();
+  double sa = 0, sb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sa += a[i];
+    sb += b[i];
+  }
+  if (!(sb > 0)) return r;
+  r.ratio = sa / sb;
+  double residuals = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double e = a[i] - r.ratio * b[i];
+    residuals += e * e;
+  }
+  const double se = a.size() > 1 ? std::sqrt(residuals / (n * (n - 1))) / (sb / n) : 0;
+  r.lo = r.ratio - 1.959964 * se;
+  r.hi = r.ratio + 1.959964 * se;
+  return r;
+}
+
 SetComparison compare_sets(const std::vector<EvaluationResult>& a,
                            const std::vector<EvaluationResult>& b) {
   if (a.size() != b.size()) throw std::invalid_argument("result sets of different sizes");
   SetComparison s;
-  std::vector<double> distance, rms, duty;
+  std::vector<double> distance, rms, duty, from_start_a, from_start_b;
   std::array<int, 3> same{};
   for (std::size_t i = 0; i < a.size(); ++i) {
     s.controllers.push_back(compare_controller(a[i], b[i]));
     const auto& c = s.controllers.back();
     if (!c.both_valid) continue;
     distance.push_back(c.final_distance);
+    from_start_a.push_back(distance_from_start(a[i]));
+    from_start_b.push_back(distance_from_start(b[i]));
     rms.push_back(c.trajectory_rms);
     duty.push_back(c.duty_difference);
     for (int t = 0; t < 3; ++t) same[t] += c.same_cell[t];
   }
+  s.distance = distance_ratio(from_start_a, from_start_b);
   s.median_final_distance = median(distance);
   s.median_trajectory_rms = median(rms);
   s.median_duty_difference = median(duty);
@@ -162,6 +193,11 @@ SetComparison compare_sets(const std::vector<EvaluationResult>& a,
   s.overlap.ks_final_x = ks_statistic(column(a, fx), column(b, fx));
   s.overlap.ks_final_y = ks_statistic(column(a, fy), column(b, fy));
   s.overlap.ks_duty = ks_statistic(column(a, mean_duty), column(b, mean_duty));
+  const std::size_t na = s.a.valid, nb = s.b.valid;
+  s.overlap.ks_final_x_p = ks_p_value(s.overlap.ks_final_x, na, nb);
+  s.overlap.ks_final_y_p = ks_p_value(s.overlap.ks_final_y, na, nb);
+  s.overlap.ks_duty_p = ks_p_value(s.overlap.ks_duty, na, nb);
+  s.overlap.ks_critical = ks_critical_value(na, nb);
   return s;
 }
 
@@ -194,6 +230,14 @@ nlohmann::json to_json(const SetComparison& c) {
           {"ks_final_x", c.overlap.ks_final_x},
           {"ks_final_y", c.overlap.ks_final_y},
           {"ks_mean_duty_factor", c.overlap.ks_duty},
+          {"ks_final_x_p", c.overlap.ks_final_x_p},
+          {"ks_final_y_p", c.overlap.ks_final_y_p},
+          {"ks_mean_duty_factor_p", c.overlap.ks_duty_p},
+          {"ks_critical_5pct", c.overlap.ks_critical},
+          {"distance_ratio",
+           {{"controllers", c.distance.controllers},
+            {"ratio", c.distance.ratio},
+            {"ci95", {c.distance.lo, c.distance.hi}}}},
           {"a", dist(c.a)},
           {"b", dist(c.b)}};
 }

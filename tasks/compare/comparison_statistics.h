@@ -46,13 +46,28 @@ struct Distribution {
 // how two distributions overlap
 struct Overlap {
   std::array<double, 3> cell_jaccard{};  // |cells a & b| / |cells a | b| per task grid
-  double ks_final_x = 0, ks_final_y = 0, ks_duty = 0;  // two-sample Kolmogorov-Smirnov
+  // two-sample Kolmogorov-Smirnov statistics (engine/util/kolmogorov_smirnov.h), their p-values
+  // and the 5 % critical value for the two sets' valid counts
+  double ks_final_x = 0, ks_final_y = 0, ks_duty = 0;
+  double ks_final_x_p = 1, ks_final_y_p = 1, ks_duty_p = 1;
+  double ks_critical = 1;
 };
+
+// the ratio of a's mean distance from the start to b's, over controllers valid on both (a[i] and
+// b[i] one controller's), with its 95 % confidence interval: the delta method's for a ratio of
+// paired means, whose standard error is that of the residuals a_i - ratio b_i over b's mean
+struct DistanceRatio {
+  int controllers = 0;
+  double ratio = 0, lo = 0, hi = 0;  // 0 when b's mean is 0 or no controller is valid on both
+};
+
+DistanceRatio distance_ratio(const std::vector<double>& a, const std::vector<double>& b);
 
 struct SetComparison {
   std::vector<ControllerComparison> controllers;
   Distribution a, b;
   Overlap overlap;
+  DistanceRatio distance;  // a's distance from the start over b's
   // medians over controllers valid on both
   double median_final_distance = 0, median_trajectory_rms = 0, median_duty_difference = 0;
   std::array<double, 3> same_cell_fraction{};

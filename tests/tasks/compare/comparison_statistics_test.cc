@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
+#include "engine/util/kolmogorov_smirnov.h"
 #include "tasks/hexapod/downstream_task.h"
 #include "tasks/hexapod/hand_coded_grids.h"
 
@@ -74,6 +76,56 @@ TEST(EngineComparisonTest, DistributionsAndOverlap) {
   EXPECT_DOUBLE_EQ(s.overlap.ks_final_y, 0.5);
   EXPECT_DOUBLE_EQ(s.same_cell_fraction[0], 0.5);
   EXPECT_THROW(compare_sets(a, {}), std::invalid_argument);
+}
+
+// the KS p-values and critical value are those of the sets' valid counts
+TEST(EngineComparisonTest, KolmogorovSmirnovPValuesAndCriticalValueOfTheValidCounts) {
+  std::vector<EvaluationResult> a, b;
+  for (int i = 0; i < 8; ++i) {
+    a.push_back(ending_at(0.1 * i, 0, 0, 0.5, i));
+    b.push_back(ending_at(0.1 * i + (i < 4 ? 0 : 1), 0, 0, 0.5, i));
+  }
+  b[7].status = Status::kNumericalFailure;
+  const auto s = compare_sets(a, b);
+  EXPECT_EQ(s.b.valid, 7);
+  EXPECT_DOUBLE_EQ(s.overlap.ks_final_x,
+                   ks_statistic({0, .1, .2, .3, .4, .5, .6, .7}, {0, .1, .2, .3, 1.4, 1.5, 1.6}));
+  EXPECT_DOUBLE_EQ(s.overlap.ks_final_x_p, ks_p_value(s.overlap.ks_final_x, 8, 7));
+  EXPECT_LT(s.overlap.ks_final_x_p, 1);
+  EXPECT_DOUBLE_EQ(s.overlap.ks_final_y_p, 1);  // every y is 0
+  EXPECT_DOUBLE_EQ(s.overlap.ks_critical, ks_critical_value(8, 7));
+}
+
+// MuJoCo's distance from the start over DART's, paired by controller, with its 95 % interval
+TEST(EngineComparisonTest, DistanceRatioOfPairedControllersAndItsInterval) {
+  // proportional pairs: the ratio is exact
+  auto r = distance_ratio({1, 2, 3, 4}, {2, 4, 6, 8});
+  EXPECT_EQ(r.controllers, 4);
+  EXPECT_DOUBLE_EQ(r.ratio, 0.5);
+  EXPECT_DOUBLE_EQ(r.lo, 0.5);
+  EXPECT_DOUBLE_EQ(r.hi, 0.5);
+  // ratio 1, residuals -1 and 1: standard error sqrt(2 / (2 * 1)) / 2 = 0.5
+  r = distance_ratio({1, 3}, {2, 2});
+  EXPECT_DOUBLE_EQ(r.ratio, 1);
+  EXPECT_NEAR(r.lo, 1 - 1.959964 * 0.5, 1e-12);
+  EXPECT_NEAR(r.hi, 1 + 1.959964 * 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(distance_ratio({}, {}).ratio, 0);
+  EXPECT_DOUBLE_EQ(distance_ratio({1}, {0}).ratio, 0);
+  EXPECT_THROW(distance_ratio({1}, {1, 2}), std::invalid_argument);
+
+  // compare_sets pairs each controller's distance from its start, valid on both engines only
+  std::vector<EvaluationResult> a, b;
+  for (int i = 0; i < 3; ++i) {
+    a.push_back(ending_at(0.3 * (i + 1), 0.4 * (i + 1), 0, 0.5, i));  // 0.5, 1.0, 1.5 m
+    b.push_back(ending_at(0, i + 1.0, 0, 0.5, i));                    // 1, 2, 3 m
+  }
+  a.push_back(ending_at(5, 0, 0, 0.5, 3));
+  b.push_back(ending_at(0, 0, 0, 0.5, 3));
+  b[3].status = Status::kNumericalFailure;  // left out of the pairs
+  const auto s = compare_sets(a, b);
+  EXPECT_EQ(s.distance.controllers, 3);
+  EXPECT_NEAR(s.distance.ratio, 0.5, 1e-12);
+  EXPECT_NEAR(s.distance.hi - s.distance.lo, 0, 1e-12);
 }
 
 // the forward grid is the Duty-Factor grid the QD variants and the analysis use: a leg's duty
