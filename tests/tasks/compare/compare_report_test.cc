@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/util/kolmogorov_smirnov.h"
 #include "engine/util/number_format.h"
 #include "tests/engine/util/test_files.h"
 
@@ -185,6 +186,15 @@ TEST(CompareReportTest, TheJsonHoldsTheOptionsTheSpeedAndTheReferenceCases) {
   EXPECT_DOUBLE_EQ(t["comparison"]["median_final_distance"].get<double>(),
                    r.timesteps[1].stats.median_final_distance);
   EXPECT_DOUBLE_EQ(t["comparison"]["median_final_distance"].get<double>(), 0.25);
+  // how sure the figures are: the KS p-values, the critical value for 3 against 3 and the
+  // paired distance ratio's interval
+  const auto& stats = r.timesteps[1].stats;
+  EXPECT_DOUBLE_EQ(t["comparison"]["ks_final_y_p"].get<double>(), stats.overlap.ks_final_y_p);
+  EXPECT_DOUBLE_EQ(t["comparison"]["ks_critical_5pct"].get<double>(), ks_critical_value(3, 3));
+  EXPECT_EQ(t["comparison"]["distance_ratio"]["controllers"], 3);
+  EXPECT_DOUBLE_EQ(t["comparison"]["distance_ratio"]["ratio"].get<double>(), stats.distance.ratio);
+  ASSERT_EQ(t["comparison"]["distance_ratio"]["ci95"].size(), 2u);
+  EXPECT_DOUBLE_EQ(t["comparison"]["distance_ratio"]["ci95"][0].get<double>(), stats.distance.lo);
   ASSERT_EQ(t["reference_cases"].size(), 2u);
   EXPECT_EQ(t["reference_cases"][0]["name"], "free fall");
   EXPECT_TRUE(t["reference_cases"][1]["expected"].is_null());  // NaN: no known answer
@@ -205,6 +215,17 @@ TEST(CompareReportTest, TheMarkdownIsTheSummary) {
   EXPECT_NE(md.find("## timestep 0.002 s"), std::string::npos);
   EXPECT_NE(md.find("## timestep 0.001 s"), std::string::npos);
   EXPECT_NE(md.find("- valid: MuJoCo 3, DART 3 of 3"), std::string::npos);
+  const auto& stats = r.timesteps[0].stats;
+  EXPECT_NE(md.find("(MuJoCo/DART " + format_number(stats.distance.ratio, 3) + ", 95 % CI " +
+                    format_number(stats.distance.lo, 3) + "-" +
+                    format_number(stats.distance.hi, 3) + " over 3 controllers valid on both)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("final x " + format_number(stats.overlap.ks_final_x, 3) + " (p " +
+                    format_number(stats.overlap.ks_final_x_p, 2) + ")"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("; 5 % critical value 1.11\n"), std::string::npos) << md;
   EXPECT_NE(md.find("speed: MuJoCo 3e+04 steps/s (20 evals/s), DART 7500 steps/s (5 evals/s): "
                     "MuJoCo/DART 4\n"),
             std::string::npos)
