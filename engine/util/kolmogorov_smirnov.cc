@@ -25,7 +25,8 @@ double ks_statistic(std::vector<double> a, std::vector<double> b) {
 double ks_p_value(double d, std::size_t n, std::size_t m) {
   if (n == 0 || m == 0) return 1;
   const double t = d * std::sqrt(double(n) * double(m) / double(n + m));
-  // below 0.2 the series needs thousands of terms and Q differs from 1 by less than 1e-20
+  // below 0.2 Q is within 1e-12 of 1, and the alternating series, whose terms start near 1
+  // there, would cancel away its precision
   if (t < 0.2) return 1;
   double q = 0;
   for (int k = 1; k <= 100; ++k) {
