@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
+#include "engine/dart/dart_backend.h"
 #include "engine/genome_file.h"
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
@@ -28,6 +30,30 @@ void add_threads_option(CLI::App* sub, int& threads) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
 }
+
+namespace {
+
+// a CLI check from a function that throws std::invalid_argument naming what is wrong
+CLI::Validator check_of(void (*check)(const std::string&), const std::string& choices) {
+  return CLI::Validator(
+      [check](std::string& text) -> std::string {
+        try {
+          check(text);
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+        return "";
+      },
+      choices);
+}
+
+}  // namespace
+
+CLI::Validator dart_collision_check() {
+  return check_of(check_dart_collision, "bullet|ode|fcl|dart");
+}
+
+CLI::Validator dart_floor_check() { return check_of(check_dart_floor, "box|plane"); }
 
 CLI::Validator seed_check() {
   return CLI::Validator(

@@ -39,6 +39,10 @@ void add_threads_option(CLI::App* sub, int& threads);
 // -1 and 2^64 both as 2^64 - 1)
 CLI::Validator seed_check();
 
+// DART's collision detector and floor, checked as a run's config checks them (dart_backend.h)
+CLI::Validator dart_collision_check();
+CLI::Validator dart_floor_check();
+
 // refuses, before any work, a batch of n items of bytes_each that would take more than half this
 // machine's memory (std::invalid_argument naming the option, the need and the memory)
 void check_batch_fits(long long n, std::size_t bytes_each, const std::string& option);

@@ -119,19 +119,11 @@ CommandAction add_compare_command(CLI::App& app) {
       ->check(CLI::Range(1e-5, 0.1));
   sub->add_option("--collision", o->compare.collision,
                   "DART collision detector: bullet (default), ode, fcl, dart")
+      ->check(dart_collision_check())
       ->capture_default_str();
   sub->add_option("--floor", o->compare.floor,
                   "DART's floor: box (default, the lab's: 0.1 m thick below the plane) or plane")
-      ->check(CLI::Validator(
-          [](std::string& floor) -> std::string {
-            try {
-              check_dart_floor(floor);
-            } catch (const std::invalid_argument& e) {
-              return e.what();
-            }
-            return "";
-          },
-          "box|plane"))
+      ->check(dart_floor_check())
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of --random and of --select random:K")
       ->check(seed_check())

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "engine/util/progress.h"
 #include "engine/util/text_quoting.h"
@@ -23,11 +25,11 @@ std::atomic<bool> g_stop{false};
 extern "C" void request_stop(int) { g_stop.store(true); }
 
 struct RunOptions {
-  std::string task, variant, out, config_file, resume, model, engine;
+  std::string task, variant, out, config_file, resume, model, engine, collision, floor;
   int iterations = 0, threads = 0;
   std::uint64_t seed = 0;
   CLI::Option *task_opt, *variant_opt, *iterations_opt, *seed_opt, *threads_opt, *model_opt,
-      *engine_opt;
+      *engine_opt, *collision_opt, *floor_opt;
 };
 
 // a progress line on a terminal; a plain line every 30 s in a log
@@ -74,6 +76,13 @@ RunConfig new_run_config(const RunOptions& o) {
   if (*o.seed_opt) config.seed = o.seed;
   if (*o.model_opt) config.model = o.model;
   if (*o.engine_opt) config.engine = o.engine;
+  if (*o.collision_opt) config.dart_collision = o.collision;
+  if (*o.floor_opt) config.dart_floor = o.floor;
+  if ((*o.collision_opt || *o.floor_opt) && config.engine != "dart") {
+    throw std::invalid_argument(
+        std::string(*o.floor_opt ? "--floor" : "--collision") +
+        " is DART's: give --engine dart (or \"engine\": \"dart\" in --config)");
+  }
   if (config.model.empty()) config.model = default_model_path();
   config.validate();
   return config;
@@ -161,6 +170,14 @@ CommandAction add_run_command(CLI::App& app) {
   o->engine_opt = sub->add_option("--engine", o->engine,
                                   "simulator: mujoco (default) or dart (the paper's; slower)")
                       ->check(CLI::IsMember(engine_names()));
+  o->collision_opt =
+      sub->add_option(
+             "--collision", o->collision,
+             "with --engine dart: its collision detector, bullet (default), ode, fcl, dart")
+          ->check(dart_collision_check());
+  o->floor_opt = sub->add_option("--floor", o->floor,
+                                 "with --engine dart: its floor, box (default, the lab's) or plane")
+                     ->check(dart_floor_check());
   add_mpi_timeout_option(sub);
   sub->add_option("--out", o->out,
                   "run folder (default results/TASK-VARIANT-sSEED-DATE); must be new or empty");
@@ -169,8 +186,8 @@ CommandAction add_run_command(CLI::App& app) {
       "JSON file overriding any parameter (see config.json in a run folder for every key)");
   auto* resume = sub->add_option("--resume", o->resume,
                                  "continue the run in this folder from its last checkpoint");
-  for (CLI::Option* opt :
-       {o->task_opt, o->variant_opt, o->iterations_opt, o->seed_opt, o->model_opt, o->engine_opt}) {
+  for (CLI::Option* opt : {o->task_opt, o->variant_opt, o->iterations_opt, o->seed_opt,
+                           o->model_opt, o->engine_opt, o->collision_opt, o->floor_opt}) {
     resume->excludes(opt);
   }
   resume->excludes(sub->get_option("--out"));

@@ -35,6 +35,12 @@ namespace ruda {
 // the collision detector a DART world uses unless told otherwise: Bullet, as the lab's AURORA
 // hexapod (fit_hexapod.hpp); ode, fcl or dart on request (docs: engines)
 inline constexpr const char* kDefaultDartCollision = "bullet";
+// "ode", "bullet", "fcl" or "dart"; throws std::invalid_argument naming the choices otherwise
+inline void check_dart_collision(const std::string& name) {
+  if (name != "ode" && name != "bullet" && name != "fcl" && name != "dart")
+    throw std::invalid_argument("unknown collision detector '" + name +
+                                "' (ode, bullet, fcl or dart)");
+}
 
 // the floor a DART world stands the robot on, for the model's floor plane: "box", as the lab's
 // robot_dart (add_floor) and hexapod_dart: a box 10 m wide and 0.1 m thick whose top face is the

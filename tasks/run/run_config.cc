@@ -106,13 +106,6 @@ Field boolean(const char* name, bool RunConfig::*member) {
           [=](const RunConfig& c) { return json(c.*member); }};
 }
 
-void check_dart_collision(const std::string& s) {
-  if (s != "ode" && s != "bullet" && s != "fcl" && s != "dart") {
-    throw std::invalid_argument("unknown collision detector '" + s +
-                                "' (ode, bullet, fcl or dart)");
-  }
-}
-
 const std::vector<Field>& fields() {
   constexpr long long kBig = 1'000'000'000;
   static const std::vector<Field> f = {

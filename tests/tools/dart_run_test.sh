@@ -3,7 +3,8 @@
 # summary.json name the engine, and one seed gives the same archive on 1 and 2 threads. With
 # rendering built (RENDER = ON): `ruda render` replays a DART run's elites on DART, bit for bit,
 # and `ruda compare --video 2` writes two side-by-side clips; a DART folder written before DART's
-# floor was a key replays on the plane it ran on. dart_run_test.sh RUDA [RENDER]
+# floor was a key replays on the plane it ran on. `--collision` and `--floor` are recorded, and
+# refused without --engine dart. dart_run_test.sh RUDA [RENDER]
 set -euo pipefail
 ruda=$1
 render=${2:-OFF}
@@ -29,6 +30,17 @@ done
 for f in genomes.npy descriptors.npy final_pose.npy archive.csv; do
   cmp "$work/forward-ruda/archive/$f" "$work/one-thread/archive/$f"
 done
+# --collision and --floor choose DART's world and are recorded; they are DART's alone
+"$ruda" run --engine dart --collision ode --floor plane --task forward --variant mes --seed 5 \
+  --iterations 1 --threads 2 --config "$work/small.json" --out "$work/ode-plane" > /dev/null 2>&1
+grep -q '"dart_collision": "ode"' "$work/ode-plane/config.json" &&
+  grep -q '"dart_floor": "plane"' "$work/ode-plane/config.json" ||
+  { echo "--collision ode --floor plane not recorded"; cat "$work/ode-plane/config.json"; exit 1; }
+if "$ruda" run --floor plane --iterations 1 --out "$work/mujoco-floor" > "$work/floor.log" 2>&1; then
+  echo "--floor accepted on MuJoCo"; exit 1
+fi
+grep -q "ruda: error: --floor is DART's: give --engine dart" "$work/floor.log" || { cat "$work/floor.log"; exit 1; }
+[ ! -e "$work/mujoco-floor" ] || { echo "a refused run left a folder"; exit 1; }
 # and DART is not MuJoCo: the same seed's first evaluations end elsewhere
 "$ruda" run --task forward --variant ruda --seed 5 --iterations 3 --threads 2 \
   --config "$work/small.json" --out "$work/mujoco" > /dev/null 2>&1
@@ -51,9 +63,8 @@ if [ "$render" = ON ] || [ "$render" = TRUE ] || [ "$render" = 1 ]; then
     { cat "$work/wrong.log"; exit 1; }
   # a DART run folder written before "dart_floor" ran on the plane: it replays there, and the
   # same folder read as the lab's box floor does not
-  sed 's/}$/, "dart_floor": "plane"}/' "$work/small.json" > "$work/plane.json"
-  "$ruda" run --engine dart --task forward --variant mes --seed 5 --iterations 2 --threads 2 \
-    --config "$work/plane.json" --out "$work/plane" > /dev/null 2>&1
+  "$ruda" run --engine dart --floor plane --task forward --variant mes --seed 5 --iterations 2 \
+    --threads 2 --config "$work/small.json" --out "$work/plane" > /dev/null 2>&1
   cp -r "$work/plane" "$work/earlier"
   sed -i '/"dart_floor"/d' "$work/earlier/config.json"
   "$ruda" render --run "$work/earlier" --select top:1 --seconds 0.5 --fps 10 --width 320 \
