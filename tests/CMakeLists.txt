@@ -291,9 +291,14 @@ ruda_cli_test(cli.compare_refuses_a_non_empty_folder 1 "ruda: error: .*not-empty
 if(RUDA_DART_BUILT)
   add_test(NAME cli.compare_five_controllers
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_test.sh ${RUDA_BIN} ${CMAKE_CURRENT_BINARY_DIR}/compare-5)
-  ruda_cli_test(cli.compare_unknown_detector 1 "ruda: error: unknown collision detector 'havok'"
+  ruda_cli_test(cli.compare_unknown_detector 2
+                "ruda: error: --collision: unknown collision detector 'havok' \\(ode, bullet, fcl or dart\\)"
                 ${RUDA_BIN} compare --random 2 --collision havok
                 --out ${CMAKE_CURRENT_BINARY_DIR}/compare-havok)
+  ruda_cli_test(cli.run_unknown_floor 2
+                "ruda: error: --floor: unknown DART floor 'carpet' \\(box or plane\\)"
+                ${RUDA_BIN} run --engine dart --floor carpet --iterations 1
+                --out ${CMAKE_CURRENT_BINARY_DIR}/run-carpet)
   # the QD loop on DART: every variant, and a SIGKILL followed by --resume
   add_test(NAME cli.run_dart_every_variant
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/dart_run_test.sh ${RUDA_BIN} ${RUDA_RENDER_BUILT})
