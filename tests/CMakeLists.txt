@@ -8,6 +8,7 @@ include(GoogleTest)
 add_executable(engine_tests
   engine/batch_evaluator_test.cc
   engine/controller_test.cc
+  engine/convergence_test.cc
   engine/episode_test.cc
   engine/genome_file_test.cc
   engine/mpi/mpi_messages_test.cc

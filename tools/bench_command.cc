@@ -14,6 +14,7 @@
 #include "engine/mpi/mpi_session.h"
 #include "engine/mujoco_model.h"
 #include "engine/servo.h"
+#include "engine/util/kolmogorov_smirnov.h"
 #include "engine/util/progress.h"
 #include "tools/bench_options.h"
 #include "tools/commands.h"
@@ -81,7 +82,8 @@ int run_convergence(const BenchOptions& o, const mjModel* m) {
       "height %.4f m)\nerrors as median / 90th percentile; KS: two-sample "
       "Kolmogorov-Smirnov statistic against the reference (5%% critical value %.3f)\n\n",
       s.controllers, static_cast<unsigned long long>(o.seed), s.reference_timestep,
-      s.reference_invalid, s.reference_standing_height, 1.358 * std::sqrt(2.0 / s.controllers));
+      s.reference_invalid, s.reference_standing_height,
+      ks_critical_value(s.controllers - s.reference_invalid, s.controllers - s.reference_invalid));
   std::printf(
       "| dt (s) | xy err at 0.5 s (m) | final xy err (m) | final yaw err (rad) | "
       "duty err | KS dist | KS duty | standing z (m) | invalid | mj_step/s | evals/s |\n");

@@ -77,6 +77,10 @@ ConvergenceRow compare(double dt, const TimedResults& run, const TimedResults& r
   row.duty = stats(duty);
   row.ks_distance = ks_statistic(dist_a, dist_b);
   row.ks_duty = ks_statistic(duty_a, duty_b);
+  const std::size_t n = dist_a.size();
+  row.ks_distance_p = ks_p_value(row.ks_distance, n, n);
+  row.ks_duty_p = ks_p_value(row.ks_duty, n, n);
+  row.ks_critical = ks_critical_value(n, n);
   row.standing_height = run.results.back().final_pose.z;
   return row;
 }
@@ -126,6 +130,9 @@ void to_json(nlohmann::json& j, const ConvergenceRow& r) {
        {"duty_error", r.duty},
        {"ks_distance", r.ks_distance},
        {"ks_duty", r.ks_duty},
+       {"ks_distance_p", r.ks_distance_p},
+       {"ks_duty_p", r.ks_duty_p},
+       {"ks_critical_5pct", r.ks_critical},
        {"standing_height", r.standing_height}};
 }
 

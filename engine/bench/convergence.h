@@ -28,13 +28,15 @@ struct ConvergenceRow {
   double timestep = 0;
   double steps_per_s = 0;  // batch evaluation, all threads
   double evals_per_s = 0;
-  int invalid = 0;             // controllers invalid at this timestep
-  ErrorStats xy_early;         // |torso (x, y) at 0.5 s - reference| in m
-  ErrorStats xy;               // |final (x, y) - reference| in m
-  ErrorStats yaw;              // |wrap(final yaw - reference)| in rad
-  ErrorStats duty;             // mean over legs of |duty factor - reference|
-  double ks_distance = 0;      // KS statistic of final |(x, y)| against the reference's
-  double ks_duty = 0;          // KS statistic of the mean duty factor against the reference's
+  int invalid = 0;         // controllers invalid at this timestep
+  ErrorStats xy_early;     // |torso (x, y) at 0.5 s - reference| in m
+  ErrorStats xy;           // |final (x, y) - reference| in m
+  ErrorStats yaw;          // |wrap(final yaw - reference)| in rad
+  ErrorStats duty;         // mean over legs of |duty factor - reference|
+  double ks_distance = 0;  // KS statistic of final |(x, y)| against the reference's
+  double ks_duty = 0;      // KS statistic of the mean duty factor against the reference's
+  double ks_distance_p = 1, ks_duty_p = 1;  // their p-values (engine/util/kolmogorov_smirnov.h)
+  double ks_critical = 1;      // the 5 % critical value for the controllers valid at both timesteps
   double standing_height = 0;  // torso z after 3 s of neutral control (all-zero genome), m
 };
 
