@@ -89,7 +89,7 @@ int run_compare(CompareCommandOptions& o) {
     settings.width = 960;
     settings.height = 360;
     settings.threads = o.compare.threads;
-    settings.dart = {0, o.compare.collision, o.compare.floor};
+    settings.dart = o.compare.dart;  // at the model's timestep
     Progress progress("videos", static_cast<double>(o.videos) * settings.frames(), "frames");
     clips = render_side_by_side(model.get(), items, settings, (fs::path(dir) / "videos").string(),
                                 [&](int done, int) { progress.update(done); });
@@ -117,11 +117,11 @@ CommandAction add_compare_command(CLI::App& app) {
   sub->add_option("--timestep", o->compare.timesteps,
                   "timesteps to compare at (s), both engines at each; default the model's")
       ->check(CLI::Range(1e-5, 0.1));
-  sub->add_option("--collision", o->compare.collision,
+  sub->add_option("--collision", o->compare.dart.collision,
                   "DART collision detector: bullet (default), ode, fcl, dart")
       ->check(dart_collision_check())
       ->capture_default_str();
-  sub->add_option("--floor", o->compare.floor,
+  sub->add_option("--floor", o->compare.dart.floor,
                   "DART's floor: box (default, the lab's: 0.1 m thick below the plane) or plane")
       ->check(dart_floor_check())
       ->capture_default_str();

@@ -78,7 +78,7 @@ RunConfig new_run_config(const RunOptions& o) {
   if (*o.engine_opt) config.engine = o.engine;
   if (*o.collision_opt) config.dart_collision = o.collision;
   if (*o.floor_opt) config.dart_floor = o.floor;
-  if ((*o.collision_opt || *o.floor_opt) && config.engine != "dart") {
+  if ((*o.collision_opt || *o.floor_opt) && !config.on_dart()) {
     throw std::invalid_argument(
         std::string(*o.floor_opt ? "--floor" : "--collision") +
         " is DART's: give --engine dart (or \"engine\": \"dart\" in --config)");

@@ -46,19 +46,16 @@ std::shared_ptr<dart::collision::CollisionDetector> make_detector(const std::str
                                                                   bool capsules, bool plane) {
   if (name == "ode") return dart::collision::OdeCollisionDetector::create();
   if (name == "bullet") return dart::collision::BulletCollisionDetector::create();
-  if (name == "fcl" || name == "dart") {
-    // measured (docs/engines.md): FCL turns capsules into spheres and planes into thin boxes on the
-    // wrong axis; DART's own detector handles boxes and spheres only
-    if (capsules || plane) {
-      throw std::invalid_argument("collision detector '" + name +
-                                  "' does not support this model's capsules or floor plane "
-                                  "(use ode or bullet)");
-    }
-    if (name == "fcl") return dart::collision::FCLCollisionDetector::create();
-    return dart::collision::DARTCollisionDetector::create();
+  check_dart_collision(name);  // fcl or dart from here
+  // measured (docs/engines.md): FCL turns capsules into spheres and planes into thin boxes on the
+  // wrong axis; DART's own detector handles boxes and spheres only
+  if (capsules || plane) {
+    throw std::invalid_argument("collision detector '" + name +
+                                "' does not support this model's capsules or floor plane "
+                                "(use ode or bullet)");
   }
-  throw std::invalid_argument("unknown collision detector '" + name +
-                              "' (ode, bullet, fcl or dart)");
+  if (name == "fcl") return dart::collision::FCLCollisionDetector::create();
+  return dart::collision::DARTCollisionDetector::create();
 }
 
 // --- the translation, one concern at a time (Model::build puts them in order) ---

@@ -35,8 +35,8 @@ CompareReport compare_engines(const mjModel* m, const std::vector<Genome>& genom
   CompareReport report;
   report.source = source;
   report.controllers = genomes.size();
-  report.collision = o.collision;
-  report.floor = o.floor;
+  report.collision = o.dart.collision;
+  report.floor = o.dart.floor;
   report.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   const std::vector<double> timesteps =
       o.timesteps.empty() ? std::vector<double>{m->opt.timestep} : o.timesteps;
@@ -51,7 +51,8 @@ CompareReport compare_engines(const mjModel* m, const std::vector<Genome>& genom
     ModelPtr model(mj_copyModel(nullptr, m));
     model->opt.timestep = dt;
     BatchEvaluator mujoco(model.get(), report.threads);  // checks the timestep
-    const DartOptions dart_options{dt, o.collision, o.floor};
+    DartOptions dart_options = o.dart;
+    dart_options.timestep = dt;
     DartEvaluator dart(model.get(), make_dart_model(model.get(), dart_options), report.threads);
     c.mujoco = timed(mujoco, genomes, &c.speed.mujoco_steps_per_s, &c.speed.mujoco_evals_per_s);
     advance();

@@ -16,10 +16,9 @@
 namespace ruda {
 
 struct CompareOptions {
-  std::vector<double> timesteps;                  // empty: the model's
-  std::string collision = kDefaultDartCollision;  // DART's collision detector
-  std::string floor = kDefaultDartFloor;          // DART's floor: box or plane
-  int threads = 0;                                // both engines; 0: every core
+  std::vector<double> timesteps;  // empty: the model's
+  DartOptions dart;  // DART's collision detector and floor (its timestep is each of timesteps)
+  int threads = 0;   // both engines; 0: every core
 };
 
 // one engine's rate on the set: simulated steps and evaluations per second of wall time
